@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+project(escort VERSION 0.1.0 LANGUAGES CXX)
+
+# Every binary lands in build/bin so that the README, the tests and the launcher find it.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+# One INTERFACE target carries the language level and the warnings (STYLE.md rule 7).
+add_library(escort_options INTERFACE)
+target_compile_features(escort_options INTERFACE cxx_std_20)
+target_compile_options(escort_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(Threads REQUIRED)
+include(EscortOpenCV)   # imported targets escort::opencv (core, imgproc, imgcodecs)
+include(EscortFuzzylite)
+include(EscortIdl)      # add_idl_library()
+
+set(ESCORT_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
+
+add_subdirectory(idl)
+add_subdirectory(core)
+add_subdirectory(world)
+add_subdirectory(robots)
+add_subdirectory(tools)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,37 @@
+#pragma once
+/// @file visibility.hpp
+/// @brief Line of sight and sensed footprints on the terrain layer (paper III.B-D: every agent
+/// perceives everything within its range "as long as it is not occluded by an obstacle").
+///
+/// Both use Bresenham's digital line. An obstacle cell occludes what lies behind it but is itself
+/// seen (a robot sees the wall, not what the wall hides). Cells outside the map are not seen.
+#include <cstdint>
+#include <vector>
+
+#include "escort/core/grid.hpp"
+
+namespace escort {
+
+/// @brief True when no obstacle cell lies strictly between @p from and @p to on the Bresenham
+/// line from @p from to @p to. Both cells must be inside the map.
+bool lineOfSight(const Grid<std::uint8_t>& cells, Cell from, Cell to);
+
+/// @brief Computes the cells a robot at @p center sees within Euclidean radius @p radius (cells).
+///
+/// Casts one Bresenham ray from the centre to every cell of the square of half-size ceil(radius)
+/// around it; a ray stops after the first obstacle it meets. On an obstacle-free map the result
+/// is exactly the disc. Reuses its internal buffers: keep one Footprint per robot.
+class FootprintSensor {
+ public:
+  /// @brief Sensor for maps of @p width x @p height cells.
+  FootprintSensor(int width, int height);
+  /// @brief Cells seen from @p center within @p radius, as row-major indices, each once.
+  const std::vector<std::uint32_t>& sense(const Grid<std::uint8_t>& cells, Cell center, double radius);
+
+ private:
+  Grid<std::uint32_t> stamp_;  // cell was added during pass number stamp_
+  std::uint32_t pass_ = 0;
+  std::vector<std::uint32_t> seen_;
+};
+
+}  // namespace escort

@@ -1,0 +1,38 @@
+#include "escort/core/cli.hpp"
+
+#include <iostream>
+
+#include "escort/core/error.hpp"
+
+namespace escort {
+
+void addConfigOptions(CLI::App& app, ConfigOptions& options) {
+  app.add_option("--config", options.file, "YAML configuration file (every key: config/default.yaml)");
+  app.add_option("--set", options.sets, "override one configuration key, key=value (repeatable)")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+std::optional<int> parseArgs(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  return std::nullopt;
+}
+
+int runMain(const std::string& program, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const Error& e) {
+    std::cerr << program << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << program << ": fatal: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace escort

@@ -1,0 +1,204 @@
+#include "escort/core/map_generator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "escort/core/error.hpp"
+
+namespace escort {
+namespace {
+
+// splitmix64: a tiny, fully specified generator, so that "same seed, same bytes" holds on every
+// standard library (std::uniform_*_distribution is implementation-defined).
+struct SplitMix {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return (next() >> 11) * (1.0 / 9007199254740992.0); }  // [0, 1)
+  int range(int lo, int hi) { return lo + static_cast<int>(uniform() * (hi - lo + 1)); }  // [lo, hi]
+};
+
+struct Perlin {
+  std::array<int, 512> p{};
+  explicit Perlin(std::uint64_t seed) {
+    SplitMix rng{seed * 0x2545F4914F6CDD1DULL + 7};
+    std::array<int, 256> perm{};
+    for (int i = 0; i < 256; ++i) perm[i] = i;
+    for (int i = 255; i > 0; --i) std::swap(perm[i], perm[rng.next() % (i + 1)]);
+    for (int i = 0; i < 512; ++i) p[i] = perm[i & 255];
+  }
+  static double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
+  static double grad(int h, double x, double y) {
+    switch (h & 7) {
+      case 0: return x + y;
+      case 1: return -x + y;
+      case 2: return x - y;
+      case 3: return -x - y;
+      case 4: return x;
+      case 5: return -x;
+      case 6: return y;
+      default: return -y;
+    }
+  }
+  double noise(double x, double y) const {  // about [-1, 1]
+    const int xi = static_cast<int>(std::floor(x)) & 255, yi = static_cast<int>(std::floor(y)) & 255;
+    const double xf = x - std::floor(x), yf = y - std::floor(y);
+    const double u = fade(xf), v = fade(yf);
+    const int aa = p[p[xi] + yi], ab = p[p[xi] + yi + 1], ba = p[p[xi + 1] + yi], bb = p[p[xi + 1] + yi + 1];
+    const double x1 = std::lerp(grad(aa, xf, yf), grad(ba, xf - 1, yf), u);
+    const double x2 = std::lerp(grad(ab, xf, yf - 1), grad(bb, xf - 1, yf - 1), u);
+    return std::lerp(x1, x2, v);
+  }
+  double fractal(double x, double y) const {
+    double sum = 0, amp = 1, norm = 0, f = 1;
+    for (int o = 0; o < 4; ++o, amp *= 0.5, f *= 2) {
+      sum += amp * noise(x * f, y * f);
+      norm += amp;
+    }
+    return std::clamp(0.5 + 0.5 * sum / norm * 1.4, 0.0, 1.0);
+  }
+};
+
+struct Rect {
+  int x0, y0, x1, y1;  // inclusive
+};
+
+}  // namespace
+
+MapGeneratorParams mapGeneratorParams(const Config& c) {
+  MapGeneratorParams p;
+  p.width = static_cast<int>(c.getInt("map.width"));
+  p.height = static_cast<int>(c.getInt("map.height"));
+  p.seed = static_cast<std::uint64_t>(c.getInt("mission.seed"));
+  p.street_spacing = c.getDouble("map.street_spacing");
+  p.building_density = c.getDouble("map.building_density");
+  p.tree_density = c.getDouble("map.tree_density");
+  p.clearance = static_cast<int>(c.getInt("convoy.size"));
+  return p;
+}
+
+double perlin(double x, double y, std::uint64_t seed) { return Perlin(seed).fractal(x, y); }
+
+TerrainMap generateMap(const MapGeneratorParams& prm) {
+  auto check = [](const char* what, int v) {
+    if (v < 16 || v > 8000)
+      throw ConfigError(std::string("map.") + what + " = " + std::to_string(v) + " is out of range [16, 8000] cells");
+  };
+  check("width", prm.width);
+  check("height", prm.height);
+
+  // Work in a frame where the long axis is y ("along") and the short axis x ("across"); transpose
+  // at the end when the map is wider than tall. Start is at along = 0, goal at along = L - 1.
+  const bool tall = prm.height >= prm.width;
+  const int A = tall ? prm.width : prm.height;   // across (short edge)
+  const int L = tall ? prm.height : prm.width;   // along (long edge)
+  SplitMix rng{prm.seed ^ 0xE5C0A7ULL};
+  Grid<std::uint8_t> street(A, L, 0), obstacle(A, L, 0);
+
+  auto paint = [&](Grid<std::uint8_t>& g, Rect r) {
+    r.x0 = std::max(r.x0, 0), r.y0 = std::max(r.y0, 0), r.x1 = std::min(r.x1, A - 1), r.y1 = std::min(r.y1, L - 1);
+    for (int y = r.y0; y <= r.y1; ++y)
+      for (int x = r.x0; x <= r.x1; ++x) g(x, y) = 1;
+  };
+  const int main_w = std::clamp(A / 30, 3, 9);  // street half-widths grow a little with the map
+  const int side_w = std::max(2, main_w - 1);
+
+  // Cross streets: full-width bands across the long axis, about street_spacing apart.
+  std::vector<int> cross;
+  for (double at = prm.street_spacing * (0.4 + 0.4 * rng.uniform()); at < L - side_w;
+       at += prm.street_spacing * (0.6 + 0.8 * rng.uniform()))
+    cross.push_back(static_cast<int>(at));
+  for (int c : cross) paint(street, {0, c - side_w, A - 1, c + side_w});
+
+  // The main street: from the middle of the start edge to the middle of the goal edge, a run
+  // along the long axis that jogs sideways at each cross street. It touches every cross street,
+  // so the whole network is connected, and with it the route from start to goal.
+  {
+    int x = A / 2, y = 0;
+    std::vector<int> stops = cross;
+    stops.push_back(L - 1);
+    for (int stop : stops) {
+      paint(street, {x - main_w, y, x + main_w, stop});
+      y = stop;
+      const int nx = (stop == L - 1) ? A / 2 : rng.range(main_w + 2, A - main_w - 3);
+      paint(street, {std::min(x, nx) - main_w, y - main_w, std::max(x, nx) + main_w, y + main_w});
+      x = nx;
+    }
+    paint(street, {A / 2 - main_w, L - 1 - main_w, A / 2 + main_w, L - 1});
+  }
+  // Side streets: along-axis links between two consecutive cross streets.
+  for (std::size_t i = 0; i + 1 < cross.size(); ++i) {
+    if (rng.uniform() < 0.55) {
+      const int x = rng.range(side_w + 1, A - side_w - 2);
+      paint(street, {x - side_w, cross[i], x + side_w, cross[i + 1]});
+    }
+  }
+
+  // Buildings: rectangles that keep a margin from every street, so streets stay open for a robot
+  // of radius `clearance`.
+  Grid<std::uint8_t> keep_out(A, L, 0);
+  const int margin = prm.clearance + 2;
+  {
+    const cv::Mat src(L, A, CV_8UC1, street.data());
+    cv::Mat dst(L, A, CV_8UC1, keep_out.data());
+    cv::dilate(src, dst, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * margin + 1, 2 * margin + 1)));
+  }
+  paint(keep_out, {0, 0, A - 1, margin});              // start and goal edges stay open
+  paint(keep_out, {0, L - 1 - margin, A - 1, L - 1});
+  const double target = prm.building_density * A * L;
+  double covered = 0;
+  const int attempts = static_cast<int>(30 * target / 300) + 200;
+  for (int attempt = 0; attempt < attempts && covered < target; ++attempt) {
+    const int w = rng.range(6, std::max(7, std::min(40, A / 3)));
+    const int h = rng.range(6, std::max(7, std::min(40, L / 3)));
+    const int x0 = rng.range(0, std::max(0, A - w)), y0 = rng.range(0, std::max(0, L - h));
+    bool free = true;
+    for (int y = y0; y < y0 + h && free; ++y)
+      for (int x = x0; x < x0 + w && free; ++x)
+        if (!keep_out.inside(x, y) || keep_out(x, y) || obstacle(x, y)) free = false;
+    if (!free) continue;
+    paint(obstacle, {x0, y0, x0 + w - 1, y0 + h - 1});
+    // Keep a gap of `margin` around every building so that the off-street ground stays connected.
+    paint(keep_out, {x0 - margin, y0 - margin, x0 + w - 1 + margin, y0 + h - 1 + margin});
+    covered += w * h;
+  }
+  // Trees: small clusters of 1-3 cell discs, off the streets and the margins.
+  const int clusters = static_cast<int>(prm.tree_density * A * L);
+  for (int c = 0; c < clusters; ++c) {
+    const int cx = rng.range(0, A - 1), cy = rng.range(0, L - 1), n = rng.range(2, 6);
+    for (int t = 0; t < n; ++t) {
+      const int tx = cx + rng.range(-5, 5), ty = cy + rng.range(-5, 5), r = rng.range(0, 1);
+      for (int y = ty - r; y <= ty + r; ++y)
+        for (int x = tx - r; x <= tx + r; ++x)
+          if (keep_out.inside(x, y) && !keep_out(x, y)) obstacle(x, y) = 1;
+    }
+  }
+
+  // Encode with Perlin heights.
+  const Perlin noise(prm.seed);
+  TerrainMap map;
+  map.cells = Grid<std::uint8_t>(prm.width, prm.height, 0);
+  for (int y = 0; y < L; ++y)
+    for (int x = 0; x < A; ++x) {
+      const double h = noise.fractal(x / prm.noise_scale, y / prm.noise_scale);
+      const std::uint8_t v = obstacle(x, y) ? kObstacle : (street(x, y) ? encodeStreet(h) : encodeOffStreet(h));
+      if (tall) map.cells(x, y) = v;
+      else map.cells(y, x) = v;
+    }
+  const auto ends = findEndpoints(map.cells);
+  // Cannot fail: the main street reaches the middle of both short edges.
+  map.start = ends->first;
+  map.goal = ends->second;
+  return map;
+}
+
+}  // namespace escort

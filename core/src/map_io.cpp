@@ -1,0 +1,91 @@
+#include "escort/core/map_io.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "escort/core/error.hpp"
+
+namespace escort {
+
+TerrainMap loadMapPng(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw MapError(path + ": no such map file");
+  const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (img.empty()) throw MapError(path + ": not a readable image (expected an 8-bit grayscale PNG)");
+  if (img.type() != CV_8UC1)
+    throw MapError(path + ": expected an 8-bit single-channel image, got " + std::to_string(img.channels()) +
+                   " channel(s) of " + std::to_string(8 * img.elemSize1()) + "-bit values");
+  if (img.cols < kMinMapSize || img.rows < kMinMapSize)
+    throw MapError(path + ": map is " + std::to_string(img.cols) + " x " + std::to_string(img.rows) +
+                   " cells; at least " + std::to_string(kMinMapSize) + " x " + std::to_string(kMinMapSize) + " needed");
+  TerrainMap map;
+  map.cells = Grid<std::uint8_t>(img.cols, img.rows);
+  for (int y = 0; y < img.rows; ++y) std::copy_n(img.ptr<std::uint8_t>(y), img.cols, &map.cells(0, y));
+  const auto ends = findEndpoints(map.cells);
+  if (!ends) throw MapError(path + ": a short edge of the map has no traversable cell for the start or the goal");
+  map.start = ends->first;
+  map.goal = ends->second;
+  return map;
+}
+
+void saveMapPng(const TerrainMap& map, const std::string& path) {
+  const cv::Mat img(map.height(), map.width(), CV_8UC1, const_cast<std::uint8_t*>(map.cells.data()));
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, img);
+  } catch (const cv::Exception& e) {
+    throw MapError(path + ": cannot write PNG: " + e.what());
+  }
+  if (!ok) throw MapError(path + ": cannot write PNG");
+}
+
+Grid<std::uint32_t> renderMap(const TerrainMap& map) {
+  Grid<std::uint32_t> rgb(map.width(), map.height(), 0);
+  auto pack = [](double r, double g, double b) {
+    auto c = [](double v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0, 255.0)); };
+    return (c(r) << 16) | (c(g) << 8) | c(b);
+  };
+  for (int y = 0; y < map.height(); ++y)
+    for (int x = 0; x < map.width(); ++x) {
+      const auto v = map.cells(x, y);
+      const double h = heightOf(v);
+      // Hill shading: light from the north-west.
+      auto hh = [&](int xx, int yy) { return map.cells.inside(xx, yy) ? heightOf(map.cells(xx, yy)) : h; };
+      const double shade = std::clamp(1.0 + 6.0 * (hh(x - 1, y - 1) - hh(x + 1, y + 1)), 0.6, 1.25);
+      std::uint32_t c;
+      if (isObstacle(v)) c = pack(70, 62, 58);
+      else if (isStreet(v)) c = pack((150 + 60 * h) * shade, (150 + 60 * h) * shade, (145 + 60 * h) * shade);
+      else c = pack((196 + 40 * h) * shade, (164 + 40 * h) * shade, (112 + 30 * h) * shade);
+      rgb(x, y) = c;
+    }
+  auto mark = [&](Cell c, std::uint32_t colour) {
+    for (int dy = -3; dy <= 3; ++dy)
+      for (int dx = -3; dx <= 3; ++dx)
+        if (dx * dx + dy * dy <= 9 && rgb.inside(c.x + dx, c.y + dy)) rgb(c.x + dx, c.y + dy) = colour;
+  };
+  mark(map.start, 0x1FA83Cu);
+  mark(map.goal, 0xD42A2Au);
+  return rgb;
+}
+
+void savePicturePng(const Grid<std::uint32_t>& rgb, const std::string& path, int scale) {
+  cv::Mat img(rgb.height(), rgb.width(), CV_8UC3);
+  for (int y = 0; y < rgb.height(); ++y)
+    for (int x = 0; x < rgb.width(); ++x) {
+      const auto c = rgb(x, y);
+      img.at<cv::Vec3b>(y, x) = cv::Vec3b(c & 0xFF, (c >> 8) & 0xFF, (c >> 16) & 0xFF);  // BGR
+    }
+  if (scale > 1) cv::resize(img, img, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path, img);
+  } catch (const cv::Exception& e) {
+    throw MapError(path + ": cannot write PNG: " + e.what());
+  }
+  if (!ok) throw MapError(path + ": cannot write PNG");
+}
+
+}  // namespace escort

@@ -1,0 +1,8 @@
+escort_add_unit_test(test_core
+  core/test_config.cpp
+  core/test_map_generator.cpp
+  core/test_map_io.cpp
+  core/test_terrain.cpp
+  core/test_visibility.cpp
+)
+target_link_libraries(test_core PRIVATE escort::opencv)

@@ -1,0 +1,106 @@
+#include "escort/core/config.hpp"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "escort/core/error.hpp"
+
+using namespace escort;
+
+namespace {
+std::string writeTmp(const std::string& name, const std::string& text) {
+  const auto p = (std::filesystem::temp_directory_path() / ("escort_cfg_" + name)).string();
+  std::ofstream(p) << text;
+  return p;
+}
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Config, defaultsAreThePapers) {
+  const Config c;
+  EXPECT_DOUBLE_EQ(c.getDouble("convoy.v_convoy"), 1);
+  EXPECT_DOUBLE_EQ(c.getDouble("convoy.r_convoy"), 15);
+  EXPECT_DOUBLE_EQ(c.getDouble("scout.r_scout"), 30);
+  EXPECT_DOUBLE_EQ(c.getDouble("scout.r_scout_detect"), 3 * c.getDouble("scout.r_scout"));
+  EXPECT_DOUBLE_EQ(c.getDouble("scout.v_scout"), 3);
+  EXPECT_DOUBLE_EQ(c.getDouble("intruders.r_I"), 15);
+  EXPECT_DOUBLE_EQ(c.getDouble("intruders.v_I"), 0.5);
+  EXPECT_EQ(c.getInt("intruders.count"), 15);
+  EXPECT_DOUBLE_EQ(c.getDouble("weights.distance"), 1);
+  EXPECT_DOUBLE_EQ(c.getDouble("weights.gradient"), 0);
+  EXPECT_DOUBLE_EQ(c.getDouble("weights.traversability"), 0);
+  EXPECT_DOUBLE_EQ(c.getDouble("weights.distance_transform"), 1);
+  EXPECT_EQ(c.getString("planner.unknown"), "optimistic");
+}
+
+TEST(Config, defaultYamlMirrorsTheSchemaExactly) {
+  const auto path = std::string(ESCORT_SOURCE_DIR) + "/config/default.yaml";
+  const auto root = YAML::LoadFile(path);
+  std::size_t n = 0;
+  for (const auto& sec : root)
+    for (const auto& kv : sec.second) {
+      const auto key = sec.first.as<std::string>() + "." + kv.first.as<std::string>();
+      bool found = false;
+      for (const auto& k : configSchema())
+        if (k.key == key) {
+          found = true;
+          EXPECT_EQ(kv.second.Scalar(), k.default_value) << key;
+        }
+      EXPECT_TRUE(found) << key << " is in default.yaml but not in the schema";
+      ++n;
+    }
+  EXPECT_EQ(n, configSchema().size());
+  EXPECT_NO_THROW(Config::load(path));
+}
+
+TEST(Config, setOverridesAndFileMerges) {
+  auto c = Config::load(writeTmp("a.yaml", "scout:\n  r_scout: 40\nplanner:\n  unknown: pessimistic\n"),
+                        {"weights.gradient=2.5", "mission.scouts=3"});
+  EXPECT_DOUBLE_EQ(c.getDouble("scout.r_scout"), 40);
+  EXPECT_EQ(c.getString("planner.unknown"), "pessimistic");
+  EXPECT_DOUBLE_EQ(c.getDouble("weights.gradient"), 2.5);
+  EXPECT_EQ(c.getInt("mission.scouts"), 3);
+  // toYaml is loadable again and round-trips.
+  auto d = Config::load(writeTmp("b.yaml", c.toYaml()));
+  EXPECT_EQ(d.toJson(), c.toJson());
+}
+
+TEST(Config, unknownKeyIsNamed) {
+  EXPECT_NE(errorOf([] { Config().set("scout.speed=3"); }).find("unknown configuration key 'scout.speed'"),
+            std::string::npos);
+  const auto f = writeTmp("c.yaml", "convoy:\n  colour: red\n");
+  const auto e = errorOf([&] { Config::load(f); });
+  EXPECT_NE(e.find("convoy.colour"), std::string::npos) << e;
+  EXPECT_NE(e.find(f), std::string::npos) << e;
+}
+
+TEST(Config, wrongTypeNamesKeyAndAllowedRange) {
+  const auto e = errorOf([] { Config().set("mission.scouts=eight"); });
+  EXPECT_NE(e.find("mission.scouts"), std::string::npos) << e;
+  EXPECT_NE(e.find("an integer in [0, 64]"), std::string::npos) << e;
+  EXPECT_NE(errorOf([] { Config().set("mission.scouts=2.5"); }), "");
+  EXPECT_NE(errorOf([] { Config().set("planner.unknown=maybe"); }).find("optimistic pessimistic"), std::string::npos);
+}
+
+TEST(Config, outOfRangeNamesKeyAndAllowedRange) {
+  const auto e = errorOf([] { Config().set("scout.v_scout=-1"); });
+  EXPECT_NE(e.find("scout.v_scout"), std::string::npos) << e;
+  EXPECT_NE(e.find("[0.05, 20]"), std::string::npos) << e;
+  EXPECT_NE(errorOf([] { Config().set("weights.distance=nan"); }), "");
+}
+
+TEST(Config, badFilesAreErrors) {
+  EXPECT_NE(errorOf([] { Config::load("/nonexistent/escort.yaml"); }).find("cannot open"), std::string::npos);
+  EXPECT_NE(errorOf([] { Config::load(writeTmp("d.yaml", "a: [1, 2\n")); }).find("not valid YAML"), std::string::npos);
+  EXPECT_NE(errorOf([] { Config().set("novalue"); }).find("key=value"), std::string::npos);
+}

@@ -1,0 +1,1 @@
+# escort-world arrives with the distributed runtime (issue 5).
