@@ -2,6 +2,7 @@
 add_library(escort_core STATIC
   src/cli.cpp
   src/config.cpp
+  src/intruder_layer.cpp
   src/map_generator.cpp
   src/map_io.cpp
   src/terrain.cpp

@@ -1,3 +1,11 @@
 # tools: the user-facing programs around the mission.
 add_executable(escort-map src/escort_map.cpp)
 target_link_libraries(escort-map PRIVATE escort::core nlohmann_json::nlohmann_json)
+
+# The tools' DDS adapter (IDL <-> JSON), shared by escort-spy and the other DDS tools.
+add_library(escort_tools_convert STATIC src/convert.cpp)
+target_include_directories(escort_tools_convert PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(escort_tools_convert PUBLIC escort::dds nlohmann_json::nlohmann_json)
+
+add_executable(escort-spy src/escort_spy.cpp)
+target_link_libraries(escort-spy PRIVATE escort_tools_convert)

@@ -1,1 +1,6 @@
+# Benchmarks: speed and memory targets live here, never in unit tests. Each builds as
+# build/bin/escort-bench-<name>; `make bench` runs them all.
+find_package(benchmark REQUIRED)
 
+add_executable(escort-bench-terrain bench_terrain.cpp)
+target_link_libraries(escort-bench-terrain PRIVATE escort::core benchmark::benchmark)

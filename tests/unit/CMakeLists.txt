@@ -1,5 +1,6 @@
 escort_add_unit_test(test_core
   core/test_config.cpp
+  core/test_intruder_layer.cpp
   core/test_map_generator.cpp
   core/test_map_io.cpp
   core/test_terrain.cpp

@@ -1,0 +1,101 @@
+#pragma once
+/// @file dds.hpp
+/// @brief The binding of escort's wire contract to Fast DDS: topic names, the QoS profile file,
+/// and an RAII participant (the Fast DDS hello_world example's shape: entities created in order,
+/// deleted with delete_contained_entities()). Linked by world/, robots/ and tools/ only.
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace escort::dds {
+
+/// @brief Topic names (DESIGN.md); each is also the name of its QoS profile in escort_qos.xml.
+namespace topic {
+inline constexpr const char* kClock = "escort/clock";
+inline constexpr const char* kTerrain = "escort/terrain";
+inline constexpr const char* kIntruders = "escort/intruders";
+inline constexpr const char* kPose = "escort/pose";
+inline constexpr const char* kMapPatch = "escort/map_patch";
+inline constexpr const char* kSightings = "escort/sightings";
+inline constexpr const char* kPlan = "escort/plan";
+inline constexpr const char* kParams = "escort/params";
+inline constexpr const char* kStatus = "escort/status";
+}  // namespace topic
+
+/// @brief Largest DDS domain id escort accepts (the RTPS port mapping's limit is 232).
+inline constexpr int kMaxDomain = 232;
+
+/// @brief The domain id: @p cli when given, else $ESCORT_DOMAIN, else 0.
+/// @throws UsageError when the value is not an integer in [0, kMaxDomain].
+int resolveDomain(std::optional<int> cli);
+
+/// @brief Path of the QoS profile file: $ESCORT_QOS_FILE, else the installed config/escort_qos.xml.
+std::string qosFile();
+
+/// @brief Throws escort::Error naming @p what when @p rc is not RETCODE_OK.
+void check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
+
+/// @brief One DomainParticipant with one publisher and one subscriber, owned for its lifetime.
+///
+/// Loads the QoS profiles once per process. The participant profile is "escort_participant", or
+/// "escort_participant_udp" when $ESCORT_TRANSPORT is "udp" (no shared memory: separate hosts,
+/// network namespaces, containers).
+class Participant {
+ public:
+  /// @brief Joins @p domain as @p name. @throws escort::Error when any entity cannot be created.
+  Participant(int domain, const std::string& name,
+              eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  /// @brief The topic @p name carrying the type of @p PubSubType, created (and the type
+  /// registered) on first use.
+  template <typename PubSubType>
+  eprosima::fastdds::dds::Topic* topic(const std::string& name) {
+    auto it = topics_.find(name);
+    if (it != topics_.end()) return it->second;
+    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    return makeTopic(name, type);
+  }
+
+  /// @brief A writer on @p t with the QoS profile named like the topic.
+  eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* t,
+                                             eprosima::fastdds::dds::DataWriterListener* listener = nullptr,
+                                             eprosima::fastdds::dds::StatusMask mask =
+                                                 eprosima::fastdds::dds::StatusMask::none());
+  /// @brief A reader on @p t with the QoS profile named like the topic.
+  eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* t,
+                                             eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
+                                             eprosima::fastdds::dds::StatusMask mask =
+                                                 eprosima::fastdds::dds::StatusMask::none());
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  int domain() const { return domain_; }
+
+ private:
+  eprosima::fastdds::dds::Topic* makeTopic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);
+
+  int domain_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+/// @brief Installs SIGINT/SIGTERM handlers that set a flag (async-signal-safe), once per process.
+void installStopSignals();
+/// @brief True once SIGINT or SIGTERM arrived.
+bool stopRequested();
+
+}  // namespace escort::dds

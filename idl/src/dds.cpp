@@ -1,0 +1,118 @@
+#include "escort/idl/dds.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+
+#include "escort/core/error.hpp"
+
+#ifndef ESCORT_QOS_DEFAULT
+#define ESCORT_QOS_DEFAULT "config/escort_qos.xml"
+#endif
+
+namespace escort::dds {
+
+using namespace eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+int resolveDomain(std::optional<int> cli) {
+  int d = 0;
+  if (cli) {
+    d = *cli;
+  } else if (const char* env = std::getenv("ESCORT_DOMAIN"); env && *env) {
+    char* end = nullptr;
+    const long v = std::strtol(env, &end, 10);
+    if (*end != '\0') throw UsageError(std::string("ESCORT_DOMAIN='") + env + "' is not an integer in [0, 232]");
+    d = static_cast<int>(v);
+  }
+  if (d < 0 || d > kMaxDomain)
+    throw UsageError("DDS domain " + std::to_string(d) + " is out of range [0, " + std::to_string(kMaxDomain) + "]");
+  return d;
+}
+
+std::string qosFile() {
+  if (const char* env = std::getenv("ESCORT_QOS_FILE"); env && *env) return env;
+  return ESCORT_QOS_DEFAULT;
+}
+
+void check(ReturnCode_t rc, const std::string& what) {
+  if (rc != ReturnCode_t::RETCODE_OK) throw Error("DDS: " + what + " failed (return code " + std::to_string(rc()) + ")");
+}
+
+namespace {
+std::once_flag g_profiles_once;
+std::atomic<bool> g_stop{false};
+
+void loadProfiles() {
+  std::call_once(g_profiles_once, [] {
+    const auto file = qosFile();
+    if (!std::filesystem::exists(file)) throw Error("DDS QoS profile file " + file + " not found (set ESCORT_QOS_FILE)");
+    check(DomainParticipantFactory::get_instance()->load_XML_profiles_file(file), "loading QoS profiles " + file);
+  });
+}
+}  // namespace
+
+Participant::Participant(int domain, const std::string& name, DomainParticipantListener* listener)
+    : domain_(domain) {
+  loadProfiles();
+  auto* factory = DomainParticipantFactory::get_instance();
+  const char* transport = std::getenv("ESCORT_TRANSPORT");
+  const std::string profile =
+      (transport && std::string(transport) == "udp") ? "escort_participant_udp" : "escort_participant";
+  DomainParticipantQos qos;
+  check(factory->get_participant_qos_from_profile(profile, qos), "reading participant profile " + profile);
+  qos.name(name);
+  participant_ = factory->create_participant(domain, qos, listener,
+                                             listener ? StatusMask::all() : StatusMask::none());
+  if (!participant_) throw Error("DDS: cannot create participant '" + name + "' on domain " + std::to_string(domain));
+  publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw Error("DDS: cannot create publisher/subscriber for '" + name + "'");
+}
+
+Participant::~Participant() {
+  if (!participant_) return;
+  participant_->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+Topic* Participant::makeTopic(const std::string& name, TypeSupport& type) {
+  if (participant_->find_type(type.get_type_name()).empty())
+    check(participant_->register_type(type), "registering type " + type.get_type_name());
+  Topic* t = participant_->create_topic(name, type.get_type_name(), TOPIC_QOS_DEFAULT);
+  if (!t) throw Error("DDS: cannot create topic " + name);
+  topics_[name] = t;
+  return t;
+}
+
+DataWriter* Participant::writer(Topic* t, DataWriterListener* listener, StatusMask mask) {
+  DataWriter* w = publisher_->create_datawriter_with_profile(t, t->get_name(), listener, mask);
+  if (!w) throw Error("DDS: cannot create writer on " + t->get_name() + " (QoS profile missing or invalid?)");
+  return w;
+}
+
+DataReader* Participant::reader(Topic* t, DataReaderListener* listener, StatusMask mask) {
+  DataReader* r = subscriber_->create_datareader_with_profile(t, t->get_name(), listener, mask);
+  if (!r) throw Error("DDS: cannot create reader on " + t->get_name() + " (QoS profile missing or invalid?)");
+  return r;
+}
+
+void installStopSignals() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    struct sigaction sa {};
+    sa.sa_handler = [](int) { g_stop.store(true); };
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+  });
+}
+
+bool stopRequested() { return g_stop.load(); }
+
+}  // namespace escort::dds

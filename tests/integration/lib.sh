@@ -1,0 +1,45 @@
+# Shared helpers of escort's process tests (bash). Every process a test starts is recorded by
+# PID and stopped on exit, whatever happens; nothing is ever killed by name.
+set -euo pipefail
+BIN=${ESCORT_BIN:?ESCORT_BIN must point at build/bin}
+export ESCORT_DOMAIN=${ESCORT_DOMAIN:?each test sets its own DDS domain}
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/escort-test.XXXXXX")
+PIDS=()
+
+start() {  # start NAME CMD...: runs CMD in the background, output to $WORK/NAME.log
+  local name=$1; shift
+  "$@" >"$WORK/$name.log" 2>&1 &
+  PIDS+=($!)
+  echo "started $name (pid $!): $*"
+}
+
+cleanup() {
+  local rc=$?
+  for pid in "${PIDS[@]:-}"; do
+    [[ -n $pid ]] && kill -TERM "$pid" 2>/dev/null || true
+  done
+  for pid in "${PIDS[@]:-}"; do
+    [[ -n $pid ]] || continue
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -KILL "$pid" 2>/dev/null || true
+  done
+  if ((rc != 0)); then
+    for f in "$WORK"/*.log; do [[ -f $f ]] && { echo "---- $f"; tail -n 40 "$f"; }; done
+  fi
+  rm -rf "$WORK"
+  exit $rc
+}
+trap cleanup EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+wait_pid() {  # wait_pid PID SECONDS: waits for PID to exit, returns its exit code (124 on timeout)
+  local pid=$1 secs=$2
+  for _ in $(seq $((secs * 10))); do
+    if ! kill -0 "$pid" 2>/dev/null; then
+      wait "$pid" && return 0 || return $?
+    fi
+    sleep 0.1
+  done
+  return 124
+}

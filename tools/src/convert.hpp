@@ -1,0 +1,20 @@
+#pragma once
+/// @file convert.hpp
+/// @brief The tools' adapter: IDL samples to JSON (escort-spy echo) and back.
+#include <nlohmann/json.hpp>
+
+#include "escort/idl/escort.h"
+
+namespace escort::tools {
+
+nlohmann::ordered_json toJson(const msg::Clock& m);
+nlohmann::ordered_json toJson(const msg::Intruders& m);
+nlohmann::ordered_json toJson(const msg::TerrainTile& m);  ///< header only, plus the cell count
+nlohmann::ordered_json toJson(const msg::RobotPose& m);
+nlohmann::ordered_json toJson(const msg::MapPatch& m);     ///< header, cell count and first cells
+nlohmann::ordered_json toJson(const msg::Sightings& m);
+nlohmann::ordered_json toJson(const msg::Plan& m);         ///< header, length and first waypoints
+nlohmann::ordered_json toJson(const msg::Params& m);
+nlohmann::ordered_json toJson(const msg::Status& m);
+
+}  // namespace escort::tools

@@ -1,0 +1,220 @@
+// escort-spy: watch and poke escort's DDS topics from a terminal (like `ros2 topic`).
+//   escort-spy list                      participants and endpoints seen on the domain
+//   escort-spy echo TOPIC [--count N]    print every sample of a topic as one JSON line
+//   escort-spy hz TOPIC                  sample rate of a topic
+//   escort-spy pub pose --id N --x X --y Y   publish robot poses (tests, manual pokes)
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastrtps/rtps/participant/ParticipantDiscoveryInfo.h>
+#include <fastrtps/rtps/reader/ReaderDiscoveryInfo.h>
+#include <fastrtps/rtps/writer/WriterDiscoveryInfo.h>
+
+#include <chrono>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "convert.hpp"
+#include "escort/core/cli.hpp"
+#include "escort/core/error.hpp"
+#include "escort/idl/dds.hpp"
+#include "escort/idl/escortPubSubTypes.h"
+
+using namespace std::chrono_literals;
+namespace fdds = eprosima::fastdds::dds;
+using SteadyClock = std::chrono::steady_clock;
+
+namespace {
+
+// Reads one topic, calling on_sample(json) for each sample, until count samples, the timeout or a
+// stop signal. Returns the number of samples seen.
+template <typename PubSubType, typename T>
+std::size_t readTopic(escort::dds::Participant& p, const std::string& name, std::size_t count, double timeout_s,
+                      const std::function<void(const nlohmann::ordered_json&)>& on_sample) {
+  auto* reader = p.reader(p.topic<PubSubType>(name));
+  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
+  std::size_t seen = 0;
+  T sample;
+  fdds::SampleInfo info;
+  while (!escort::dds::stopRequested() && (count == 0 || seen < count) &&
+         (timeout_s <= 0 || SteadyClock::now() < deadline)) {
+    if (!reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 200'000'000))) continue;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      on_sample(escort::tools::toJson(sample));
+      if (++seen == count) break;
+    }
+  }
+  return seen;
+}
+
+using Reader = std::function<std::size_t(escort::dds::Participant&, std::size_t, double,
+                                         const std::function<void(const nlohmann::ordered_json&)>&)>;
+
+template <typename PubSubType, typename T>
+Reader makeReader(const char* name) {
+  return [name](escort::dds::Participant& p, std::size_t n, double secs,
+                const std::function<void(const nlohmann::ordered_json&)>& f) {
+    return readTopic<PubSubType, T>(p, name, n, secs, f);
+  };
+}
+
+const std::map<std::string, Reader>& readers() {
+  namespace m = escort::msg;
+  namespace t = escort::dds::topic;
+  static const std::map<std::string, Reader> r = {
+      {"clock", makeReader<m::ClockPubSubType, m::Clock>(t::kClock)},
+      {"terrain", makeReader<m::TerrainTilePubSubType, m::TerrainTile>(t::kTerrain)},
+      {"intruders", makeReader<m::IntrudersPubSubType, m::Intruders>(t::kIntruders)},
+      {"pose", makeReader<m::RobotPosePubSubType, m::RobotPose>(t::kPose)},
+      {"map_patch", makeReader<m::MapPatchPubSubType, m::MapPatch>(t::kMapPatch)},
+      {"sightings", makeReader<m::SightingsPubSubType, m::Sightings>(t::kSightings)},
+      {"plan", makeReader<m::PlanPubSubType, m::Plan>(t::kPlan)},
+      {"params", makeReader<m::ParamsPubSubType, m::Params>(t::kParams)},
+      {"status", makeReader<m::StatusPubSubType, m::Status>(t::kStatus)},
+  };
+  return r;
+}
+
+std::string topicKey(std::string name) {
+  if (name.rfind("escort/", 0) == 0) name = name.substr(7);
+  if (!readers().count(name)) {
+    std::string all;
+    for (const auto& [k, v] : readers()) all += " " + k;
+    throw escort::UsageError("unknown topic '" + name + "'; topics:" + all);
+  }
+  return name;
+}
+
+// Collects what discovery reports, for `list`.
+class DiscoveryLog : public fdds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    std::lock_guard lock(mutex_);
+    const std::string name = info.info.m_participantName.to_string();
+    if (info.status == S::DISCOVERED_PARTICIPANT) participants_.insert(name);
+    else if (info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT) participants_.erase(name);
+  }
+  void on_publisher_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    std::lock_guard lock(mutex_);
+    if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER)
+      ++writers_[info.info.topicName().to_string() + " [" + info.info.typeName().to_string() + "]"];
+  }
+  void on_subscriber_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    std::lock_guard lock(mutex_);
+    if (info.status == eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERED_READER)
+      ++readers_[info.info.topicName().to_string() + " [" + info.info.typeName().to_string() + "]"];
+  }
+  nlohmann::ordered_json json() {
+    std::lock_guard lock(mutex_);
+    nlohmann::ordered_json j;
+    j["participants"] = participants_;
+    std::set<std::string> topics;
+    for (auto& [k, v] : writers_) topics.insert(k);
+    for (auto& [k, v] : readers_) topics.insert(k);
+    j["topics"] = nlohmann::ordered_json::array();
+    for (const auto& t : topics) j["topics"].push_back({{"topic", t}, {"writers", writers_[t]}, {"readers", readers_[t]}});
+    return j;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::set<std::string> participants_;
+  std::map<std::string, int> writers_, readers_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return escort::runMain("escort-spy", [&] {
+    CLI::App app{"escort-spy: watch and poke escort's DDS topics.\nTopics: clock terrain intruders pose map_patch "
+                 "sightings plan params status (the escort/ prefix is optional)."};
+    app.require_subcommand(1);
+    std::optional<int> domain;
+    app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
+
+    auto* list = app.add_subcommand("list", "list the participants and topics seen on the domain");
+    double list_s = 2.0;
+    list->add_option("--seconds", list_s, "how long to listen")->capture_default_str();
+
+    auto* echo = app.add_subcommand("echo", "print every sample of a topic as one JSON line");
+    std::string topic;
+    std::size_t count = 0;
+    double timeout = 0;
+    echo->add_option("topic", topic, "topic to read")->required();
+    echo->add_option("-n,--count", count, "stop after this many samples (0: never)")->capture_default_str();
+    echo->add_option("--timeout", timeout, "give up after this many seconds; exit 1 if nothing came (0: never)");
+
+    auto* hz = app.add_subcommand("hz", "measure the sample rate of a topic");
+    double window = 5.0;
+    hz->add_option("topic", topic, "topic to read")->required();
+    hz->add_option("--seconds", window, "measuring window")->capture_default_str();
+
+    auto* pub = app.add_subcommand("pub", "publish samples (pose only for now)");
+    std::string what;
+    int id = 1, pub_count = 1;
+    double x = 0, y = 0, interval = 0.1;
+    pub->add_option("topic", what, "pose")->required()->check(CLI::IsMember({"pose", "escort/pose"}));
+    pub->add_option("--id", id, "robot id (0 convoy, 1.. scouts)")->capture_default_str();
+    pub->add_option("--x", x, "x, cells");
+    pub->add_option("--y", y, "y, cells");
+    pub->add_option("-n,--count", pub_count, "samples to send")->capture_default_str();
+    pub->add_option("--interval", interval, "seconds between samples")->capture_default_str();
+
+    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+    escort::dds::installStopSignals();
+    const int d = escort::dds::resolveDomain(domain);
+
+    if (*list) {
+      DiscoveryLog log;
+      escort::dds::Participant p(d, "escort-spy", &log);
+      const auto until = SteadyClock::now() + std::chrono::duration<double>(list_s);
+      while (SteadyClock::now() < until && !escort::dds::stopRequested()) std::this_thread::sleep_for(50ms);
+      std::cout << log.json().dump(2) << "\n";
+      return 0;
+    }
+    escort::dds::Participant p(d, "escort-spy");
+    if (*echo) {
+      const auto n = readers().at(topicKey(topic))(p, count, timeout, [](const auto& j) { std::cout << j.dump() << std::endl; });
+      return (timeout > 0 && n == 0) ? 1 : 0;
+    }
+    if (*hz) {
+      std::vector<SteadyClock::time_point> stamps;
+      readers().at(topicKey(topic))(p, 0, window, [&](const auto&) { stamps.push_back(SteadyClock::now()); });
+      nlohmann::ordered_json j{{"topic", topic}, {"samples", stamps.size()}, {"window_s", window}};
+      j["rate_hz"] = stamps.size() > 1
+                         ? (stamps.size() - 1) / std::chrono::duration<double>(stamps.back() - stamps.front()).count()
+                         : 0.0;
+      std::cout << j.dump() << "\n";
+      return 0;
+    }
+    if (*pub) {
+      auto* writer = p.writer(p.topic<escort::msg::RobotPosePubSubType>(escort::dds::topic::kPose));
+      // Wait (bounded) for a reader so that the first sample is not lost to discovery.
+      for (int i = 0; i < 100; ++i) {
+        fdds::PublicationMatchedStatus st;
+        writer->get_publication_matched_status(st);
+        if (st.current_count > 0 || escort::dds::stopRequested()) break;
+        std::this_thread::sleep_for(50ms);
+      }
+      for (int i = 0; i < pub_count && !escort::dds::stopRequested(); ++i) {
+        escort::msg::RobotPose pose;
+        pose.robot_id(id);
+        pose.role(id == 0 ? escort::msg::CONVOY : escort::msg::SCOUT);
+        pose.tick(static_cast<unsigned long long>(i));
+        pose.x(x);
+        pose.y(y);
+        pose.behaviour(escort::msg::NONE);
+        if (!writer->write(&pose)) throw escort::Error("DDS: write on escort/pose failed");
+        std::this_thread::sleep_for(std::chrono::duration<double>(interval));
+      }
+      // Let reliable delivery finish before the participant goes.
+      writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+      return 0;
+    }
+    return 0;
+  });
+}
