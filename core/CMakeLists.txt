@@ -1,10 +1,14 @@
 # escort_core: the pure model of the mission. No DDS header, no generated IDL type (DESIGN.md).
 add_library(escort_core STATIC
+  src/belief_map.cpp
   src/cli.cpp
   src/config.cpp
+  src/cost_grid.cpp
+  src/dstar_lite.cpp
   src/intruder_layer.cpp
   src/map_generator.cpp
   src/map_io.cpp
+  src/planner.cpp
   src/terrain.cpp
   src/visibility.cpp
 )

@@ -1,5 +1,7 @@
 escort_add_unit_test(test_core
+  core/test_belief_map.cpp
   core/test_config.cpp
+  core/test_dstar_lite.cpp
   core/test_intruder_layer.cpp
   core/test_map_generator.cpp
   core/test_map_io.cpp

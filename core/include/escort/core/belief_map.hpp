@@ -1,0 +1,106 @@
+#pragma once
+/// @file belief_map.hpp
+/// @brief The convoy's memory (paper IV.C, Fig. 12 b-d): the terrain the team has sensed, the
+/// intruders it has sighted, and the CostGrid the planner reads, kept up to date by region.
+///
+/// - Terrain layer + known mask, filled from map patches (the convoy's own sensing and the scouts').
+///   Unknown cells are optimistic (flat intruder-free street, the paper's choice) or pessimistic
+///   (off-street at full danger) by planner.unknown.
+/// - Known intruders with the tick each was last seen; forgotten planner.intruder_memory ticks later.
+/// - Danger layer: D = max(0, 1 - dt / R) from the exact Euclidean distance transform (OpenCV) of
+///   the known intruder positions, R = planner.danger_radius. A moving intruder changes only the
+///   discs of radius R around where it was and where it is, so only those windows are recomputed.
+/// - Obstacles inflated by convoy.size (Euclidean), with a per-cell count of obstacles in range so
+///   that any change of a cell can be undone exactly.
+///
+/// Every cell whose CellCost changed is collected once; takeChanges() hands them to D* Lite.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "escort/core/cost_grid.hpp"
+#include "escort/core/grid.hpp"
+
+namespace escort {
+
+/// @brief How unknown cells are costed (planner.unknown).
+enum class UnknownPolicy { OPTIMISTIC, PESSIMISTIC };
+
+/// @brief A sighted intruder (cells).
+struct IntruderSighting {
+  int id = 0;
+  double x = 0;
+  double y = 0;
+};
+
+/// @brief The parameters of a belief map.
+struct BeliefParams {
+  UnknownPolicy unknown = UnknownPolicy::OPTIMISTIC;
+  double danger_radius = 30;   ///< R, cells
+  int inflation = 2;           ///< convoy.size, cells
+  long intruder_memory = 60;   ///< ticks
+  CostWeights weights;
+};
+
+/// @brief The convoy's fused belief of the world.
+class BeliefMap {
+ public:
+  BeliefMap(int width, int height, const BeliefParams& params);
+
+  int width() const { return terrain_.width(); }
+  int height() const { return terrain_.height(); }
+
+  /// @brief Writes sensed cells (row-major indices and their terrain values). Returns false and
+  /// writes nothing when an index is out of the map or the two lists differ in length.
+  bool applyPatch(const std::vector<std::uint32_t>& cells, const std::vector<std::uint8_t>& values);
+  /// @brief Records sightings made at @p tick (latest position of each intruder id).
+  void applySightings(long tick, const std::vector<IntruderSighting>& sightings);
+  /// @brief Forgets intruders not seen since tick - intruder_memory, then brings the danger layer
+  /// up to date. Call once a tick, after the patches and sightings.
+  void update(long tick);
+
+  /// @brief The planner's costs.
+  const CostGrid& costs() const { return costs_; }
+  /// @brief Changes the weights (mid-mission changes are allowed).
+  void setWeights(const CostWeights& w) { costs_.setWeights(w); }
+  /// @brief The cells whose CellCost changed since the last call, each once.
+  std::vector<std::uint32_t> takeChanges();
+
+  bool known(std::size_t i) const { return known_.at(i); }
+  std::uint8_t terrain(std::size_t i) const { return terrain_.at(i); }
+  const Grid<std::uint8_t>& terrainLayer() const { return terrain_; }
+  const Grid<std::uint8_t>& knownMask() const { return known_; }
+  /// @brief Danger of a cell in [0, 1] (the 1/255-quantised value the planner uses).
+  double danger(std::size_t i) const { return danger_.at(i) / 255.0; }
+  bool inflated(std::size_t i) const { return obstacles_near_.at(i) > 0; }
+  /// @brief Known intruders: id -> (cell, tick last seen).
+  struct Known {
+    Cell cell;
+    long last_seen;
+  };
+  const std::map<int, Known>& knownIntruders() const { return intruders_; }
+  std::size_t knownCount() const { return known_count_; }
+
+ private:
+  void refreshCell(std::size_t i);
+  void addObstacle(Cell c, int delta);
+  void recomputeDanger(int x0, int y0, int x1, int y1);
+
+  BeliefParams params_;
+  Grid<std::uint8_t> terrain_, known_;
+  Grid<std::uint16_t> obstacles_near_;
+  Grid<std::uint8_t> danger_;
+  Grid<std::uint8_t> dirty_;
+  std::vector<std::uint32_t> changes_;
+  std::map<int, Known> intruders_;
+  std::map<int, Cell> drawn_;   // intruder cells the danger layer currently reflects
+  std::vector<Cell> disc_;      // offsets within the inflation radius
+  CostGrid costs_;
+  std::size_t known_count_ = 0;
+};
+
+/// @brief Parses planner.unknown. @throws ConfigError on another value.
+UnknownPolicy unknownPolicyFrom(const std::string& s);
+
+}  // namespace escort

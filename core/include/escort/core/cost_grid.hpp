@@ -1,0 +1,116 @@
+#pragma once
+/// @file cost_grid.hpp
+/// @brief The convoy planner's cost of a step (paper section IV.C), in fixed point.
+///
+/// For a move from cell u to its 8-neighbour v, with step length L (1 straight, sqrt 2 diagonal):
+///
+///     c(u, v) = infinity                                             if v is blocked
+///     c(u, v) = max(1, llround(1000 * (L * a(v) + w_g * |H(v) - H(u)|)))   otherwise
+///     a(v)    = w_d + w_t * T(v) + w_dt * D(v)
+///
+/// - w_d, w_g, w_dt, w_t: weights.distance, .gradient, .distance_transform, .traversability;
+/// - T(v) traversability: 0 street, 1 off-street;
+/// - D(v) intruder danger in [0, 1]: max(0, 1 - dt(v) / R), dt the Euclidean distance transform of
+///   the known intruders and R planner.danger_radius, quantised to 1/255 steps;
+/// - H height in levels 0..127 (the paper's 7 bits of height); the gradient term |H(v) - H(u)| is the
+///   slope times the step length, and is 0 when u or v is unknown (unknown ground is flat);
+/// - blocked: a known obstacle, or within convoy.size cells (Euclidean) of one (inflation).
+///
+/// Costs are integers (cost units, 1000 per cell of distance at w_d = 1), so that D* Lite and
+/// Dijkstra agree exactly: no floating-point ties. The heuristic is the octile distance with the
+/// smallest straight and diagonal step costs, llround(1000 w_d) and llround(1414.2 w_d), which is
+/// consistent because every step costs at least that.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "escort/core/grid.hpp"
+
+namespace escort {
+
+/// @brief Planner weights (paper IV.C); changeable mid-mission.
+struct CostWeights {
+  double distance = 1;            ///< w_d
+  double gradient = 0;            ///< w_g
+  double distance_transform = 1;  ///< w_dt
+  double traversability = 0;      ///< w_t
+  friend bool operator==(const CostWeights&, const CostWeights&) = default;
+};
+
+/// @brief Path cost in cost units (1000 per cell of distance at w_d = 1).
+using Cost = std::int64_t;
+/// @brief The cost of an impassable step, and of "no path".
+inline constexpr Cost kInfiniteCost = std::numeric_limits<Cost>::max() / 4;
+
+/// @brief What the planner knows of one cell: 3 bytes.
+struct CellCost {
+  bool blocked = false;     ///< obstacle or inflated obstacle
+  bool off_street = false;  ///< T(v) = 1
+  bool known = false;       ///< height is known (else unknown ground is flat)
+  std::uint8_t danger = 0;  ///< D(v) * 255
+  std::uint8_t height = 0;  ///< H(v), 0..127
+  friend bool operator==(const CellCost&, const CellCost&) = default;
+};
+
+/// @brief The grid of CellCost and the weights: the only input of D* Lite, A* and Dijkstra.
+class CostGrid {
+ public:
+  CostGrid() = default;
+  CostGrid(int width, int height, CostWeights weights = {});
+
+  int width() const { return flags_.width(); }
+  int height() const { return flags_.height(); }
+  std::size_t size() const { return flags_.size(); }
+  const Grid<std::uint8_t>& flags() const { return flags_; }
+
+  /// @brief Sets a cell; returns true when anything changed.
+  bool set(std::size_t i, const CellCost& c);
+  CellCost get(std::size_t i) const;
+  bool blocked(std::size_t i) const { return flags_.at(i) & kBlocked; }
+
+  const CostWeights& weights() const { return weights_; }
+  /// @brief Changes the weights: every edge cost may change.
+  void setWeights(const CostWeights& w);
+
+  /// @brief c(u, v) for v = u's neighbour number k (kNeighbourDx/Dy), kInfiniteCost if v is blocked
+  /// or outside the map.
+  Cost edge(Cell u, int k) const {
+    const int vx = u.x + kNeighbourDx[k], vy = u.y + kNeighbourDy[k];
+    if (!flags_.inside(vx, vy)) return kInfiniteCost;
+    return edgeTo(flags_.index(u), flags_.index(vx, vy), k >= 4);
+  }
+  /// @brief c(u, v) for neighbouring indices u, v; @p diagonal says whether L = sqrt 2.
+  Cost edgeTo(std::size_t u, std::size_t v, bool diagonal) const {
+    const std::uint8_t fv = flags_.at(v);
+    if (fv & kBlocked) return kInfiniteCost;
+    const double L = diagonal ? 1.4142135623730951 : 1.0;
+    double a = weights_.distance + ((fv & kOffStreet) ? weights_.traversability : 0.0) +
+               weights_.distance_transform * (danger_.at(v) / 255.0);
+    double c = L * a;
+    const std::uint8_t fu = flags_.at(u);
+    if ((fu & kKnown) && (fv & kKnown) && weights_.gradient != 0)
+      c += weights_.gradient * std::abs(static_cast<int>(height_.at(v)) - static_cast<int>(height_.at(u)));
+    const Cost q = std::llround(1000.0 * c);
+    return q < 1 ? 1 : q;
+  }
+  /// @brief Consistent octile heuristic between two cells (see the file comment).
+  Cost heuristic(Cell a, Cell b) const {
+    const Cost dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
+    const Cost lo = std::min(dx, dy), hi = std::max(dx, dy);
+    return h_diag_ * lo + h_straight_ * (hi - lo);
+  }
+  Cell cellOf(std::size_t i) const { return flags_.cellOf(i); }
+  std::size_t index(Cell c) const { return flags_.index(c); }
+  bool inside(Cell c) const { return flags_.inside(c); }
+
+  /// @brief Bytes held per cell.
+  static constexpr std::size_t kBytesPerCell = 3;
+
+ private:
+  static constexpr std::uint8_t kBlocked = 1, kOffStreet = 2, kKnown = 4;
+  Grid<std::uint8_t> flags_, danger_, height_;
+  CostWeights weights_;
+  Cost h_straight_ = 1000, h_diag_ = 1414;
+};
+
+}  // namespace escort

@@ -1,0 +1,80 @@
+#pragma once
+/// @file dstar_lite.hpp
+/// @brief D* Lite, the optimized version (Koenig & Likhachev, "D* Lite", AAAI 2002, Fig. 4), on the
+/// 8-connected grid of a CostGrid: the convoy's global planner (paper section IV.C).
+///
+/// The search runs from the goal, so that when the convoy moves only the key modifier km changes
+/// and when cells change only their neighbourhood is repaired. Keys are integer pairs: no
+/// floating-point tie can make a path look cheaper than it is. The priority queue is a binary
+/// heap with lazy removal: an entry is live while its stamp equals the cell's stamp.
+///
+/// Usage: construct once; each tick call moveStart() if the convoy moved, cellsChanged() with the
+/// cells whose CellCost changed, weightsChanged() when the weights did, then plan().
+#include <cstdint>
+#include <vector>
+
+#include "escort/core/planner.hpp"
+
+namespace escort {
+
+/// @brief Incremental shortest paths from any start to a fixed goal.
+class DStarLite {
+ public:
+  /// @brief Plans on @p grid (kept by reference; it must outlive the planner) towards @p goal.
+  DStarLite(const CostGrid& grid, Cell start, Cell goal);
+
+  /// @brief The convoy is now at @p start.
+  void moveStart(Cell start);
+  /// @brief The CellCost of these cells (indices) changed since the last plan().
+  void cellsChanged(const std::vector<std::uint32_t>& cells);
+  /// @brief The weights changed: every edge cost may have, so the search restarts from scratch.
+  void weightsChanged();
+
+  /// @brief Repairs the plan and returns the path from the current start (and its cost).
+  PlanResult plan();
+
+  /// @brief g of a cell after plan(): its cost to the goal as far as the search knows.
+  Cost costToGoal(Cell c) const { return std::min(g_[grid_.index(c)], rhs_[grid_.index(c)]); }
+  Cell start() const { return start_; }
+  Cell goal() const { return goal_; }
+  /// @brief Bytes held per cell, heap included (for the memory target).
+  double bytesPerCell() const;
+
+ private:
+  struct Key {
+    Cost k1, k2;
+    friend bool operator<(const Key& a, const Key& b) { return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2); }
+    friend bool operator==(const Key&, const Key&) = default;
+  };
+  struct Entry {
+    Key key;
+    std::uint32_t cell;
+    std::uint32_t stamp;
+  };
+  struct Later {
+    bool operator()(const Entry& a, const Entry& b) const { return b.key < a.key; }
+  };
+
+  void reset();
+  Key calculateKey(std::uint32_t s) const;
+  void updateVertex(std::uint32_t u);
+  void push(std::uint32_t u, Key k);
+  void remove(std::uint32_t u) { open_[u] = 0; }
+  bool topEntry(Entry& e);  // drops stale entries; false when the queue is empty
+  Cost bestSuccessor(std::uint32_t u) const;  // min over succ of c(u, s') + g(s')
+  void computeShortestPath();
+
+  const CostGrid& grid_;
+  Cell start_, goal_, last_;
+  std::uint32_t start_i_ = 0, goal_i_ = 0;
+  Cost km_ = 0;
+  std::vector<Cost> g_, rhs_;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<std::uint8_t> open_;
+  std::vector<Entry> heap_;
+  std::vector<std::uint32_t> touched_;  // scratch for cellsChanged
+  std::vector<std::uint8_t> mark_;
+  std::size_t expanded_ = 0;
+};
+
+}  // namespace escort

@@ -1,0 +1,168 @@
+#include "escort/core/belief_map.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "escort/core/error.hpp"
+#include "escort/core/terrain.hpp"
+
+namespace escort {
+
+UnknownPolicy unknownPolicyFrom(const std::string& s) {
+  if (s == "optimistic") return UnknownPolicy::OPTIMISTIC;
+  if (s == "pessimistic") return UnknownPolicy::PESSIMISTIC;
+  throw ConfigError("planner.unknown = '" + s + "': expected optimistic or pessimistic");
+}
+
+BeliefMap::BeliefMap(int width, int height, const BeliefParams& params)
+    : params_(params),
+      terrain_(width, height, 0),
+      known_(width, height, 0),
+      obstacles_near_(width, height, 0),
+      danger_(width, height, 0),
+      dirty_(width, height, 0),
+      costs_(width, height, params.weights) {
+  const int r = params_.inflation;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      if (dx * dx + dy * dy <= r * r) disc_.push_back({dx, dy});
+  for (std::size_t i = 0; i < costs_.size(); ++i) {
+    costs_.set(i, {});
+    refreshCell(i);
+  }
+  changes_.clear();
+  std::fill(dirty_.values().begin(), dirty_.values().end(), 0);
+}
+
+void BeliefMap::refreshCell(std::size_t i) {
+  CellCost c;
+  const bool pess = params_.unknown == UnknownPolicy::PESSIMISTIC;
+  if (known_.at(i)) {
+    const auto v = terrain_.at(i);
+    c.known = true;
+    c.off_street = traversabilityOf(v) == Traversability::OFF_STREET;
+    c.height = static_cast<std::uint8_t>(std::lround(heightOf(v) * 127.0));
+    c.danger = danger_.at(i);
+  } else {
+    c.off_street = pess;
+    c.danger = pess ? 255 : danger_.at(i);
+  }
+  c.blocked = obstacles_near_.at(i) > 0;
+  if (costs_.set(i, c) && !dirty_.at(i)) {
+    dirty_.at(i) = 1;
+    changes_.push_back(static_cast<std::uint32_t>(i));
+  }
+}
+
+void BeliefMap::addObstacle(Cell c, int delta) {
+  for (const auto& d : disc_) {
+    const Cell n{c.x + d.x, c.y + d.y};
+    if (!terrain_.inside(n)) continue;
+    const auto i = terrain_.index(n);
+    const bool before = obstacles_near_.at(i) > 0;
+    obstacles_near_.at(i) = static_cast<std::uint16_t>(obstacles_near_.at(i) + delta);
+    if (before != (obstacles_near_.at(i) > 0)) refreshCell(i);
+  }
+}
+
+bool BeliefMap::applyPatch(const std::vector<std::uint32_t>& cells, const std::vector<std::uint8_t>& values) {
+  if (cells.size() != values.size()) return false;
+  for (auto i : cells)
+    if (i >= terrain_.size()) return false;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const auto i = cells[k];
+    const auto v = values[k];
+    const bool was_known = known_.at(i);
+    const bool was_obstacle = was_known && isObstacle(terrain_.at(i));
+    if (was_known && terrain_.at(i) == v) continue;
+    terrain_.at(i) = v;
+    if (!was_known) known_.at(i) = 1, ++known_count_;
+    if (was_obstacle && !isObstacle(v)) addObstacle(terrain_.cellOf(i), -1);
+    if (!was_obstacle && isObstacle(v)) addObstacle(terrain_.cellOf(i), +1);
+    refreshCell(i);
+  }
+  return true;
+}
+
+void BeliefMap::applySightings(long tick, const std::vector<IntruderSighting>& sightings) {
+  for (const auto& s : sightings) {
+    const Cell c{static_cast<int>(std::floor(s.x)), static_cast<int>(std::floor(s.y))};
+    if (!terrain_.inside(c)) continue;
+    intruders_[s.id] = {c, tick};
+  }
+}
+
+void BeliefMap::update(long tick) {
+  std::erase_if(intruders_, [&](const auto& kv) { return kv.second.last_seen < tick - params_.intruder_memory; });
+  // Which drawn positions moved, appeared or vanished: recompute the windows around both ends.
+  const int R = static_cast<int>(std::ceil(params_.danger_radius));
+  std::vector<Cell> moved;
+  for (const auto& [id, cell] : drawn_) {
+    auto it = intruders_.find(id);
+    if (it == intruders_.end() || !(it->second.cell == cell)) moved.push_back(cell);
+  }
+  for (const auto& [id, k] : intruders_) {
+    auto it = drawn_.find(id);
+    if (it == drawn_.end() || !(it->second == k.cell)) moved.push_back(k.cell);
+  }
+  drawn_.clear();
+  for (const auto& [id, k] : intruders_) drawn_[id] = k.cell;
+  // Merge nearby windows so that a moving intruder costs one window, not two.
+  std::vector<std::array<int, 4>> boxes;
+  for (const auto& c : moved) {
+    std::array<int, 4> b{c.x - R, c.y - R, c.x + R, c.y + R};
+    bool merged = false;
+    for (auto& o : boxes)
+      if (b[0] <= o[2] + 1 && o[0] <= b[2] + 1 && b[1] <= o[3] + 1 && o[1] <= b[3] + 1) {
+        o = {std::min(o[0], b[0]), std::min(o[1], b[1]), std::max(o[2], b[2]), std::max(o[3], b[3])};
+        merged = true;
+        break;
+      }
+    if (!merged) boxes.push_back(b);
+  }
+  for (const auto& b : boxes) recomputeDanger(b[0], b[1], b[2], b[3]);
+}
+
+void BeliefMap::recomputeDanger(int x0, int y0, int x1, int y1) {
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0);
+  x1 = std::min(x1, width() - 1), y1 = std::min(y1, height() - 1);
+  if (x0 > x1 || y0 > y1) return;
+  // Every intruder within R of the window can influence it: rasterise them into a window grown
+  // by R, take the exact distance transform there, and read back the inner window.
+  const int R = static_cast<int>(std::ceil(params_.danger_radius));
+  const int wx0 = std::max(0, x0 - R), wy0 = std::max(0, y0 - R);
+  const int wx1 = std::min(width() - 1, x1 + R), wy1 = std::min(height() - 1, y1 + R);
+  cv::Mat src(wy1 - wy0 + 1, wx1 - wx0 + 1, CV_8UC1, cv::Scalar(255));
+  bool any = false;
+  for (const auto& [id, k] : intruders_)
+    if (k.cell.x >= wx0 && k.cell.x <= wx1 && k.cell.y >= wy0 && k.cell.y <= wy1)
+      src.at<std::uint8_t>(k.cell.y - wy0, k.cell.x - wx0) = 0, any = true;
+  cv::Mat dist;
+  if (any) cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      std::uint8_t d = 0;
+      if (any) {
+        const double dt = dist.at<float>(y - wy0, x - wx0);
+        const double danger = std::max(0.0, 1.0 - dt / params_.danger_radius);
+        d = static_cast<std::uint8_t>(std::lround(danger * 255.0));
+      }
+      const auto i = danger_.index(x, y);
+      if (danger_.at(i) != d) {
+        danger_.at(i) = d;
+        refreshCell(i);
+      }
+    }
+}
+
+std::vector<std::uint32_t> BeliefMap::takeChanges() {
+  for (auto i : changes_) dirty_.at(i) = 0;
+  std::vector<std::uint32_t> out;
+  out.swap(changes_);
+  return out;
+}
+
+}  // namespace escort

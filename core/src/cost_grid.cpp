@@ -1,0 +1,32 @@
+#include "escort/core/cost_grid.hpp"
+
+namespace escort {
+
+CostGrid::CostGrid(int width, int height, CostWeights weights)
+    : flags_(width, height, 0), danger_(width, height, 0), height_(width, height, 0) {
+  setWeights(weights);
+}
+
+bool CostGrid::set(std::size_t i, const CellCost& c) {
+  const std::uint8_t f = (c.blocked ? kBlocked : 0) | (c.off_street ? kOffStreet : 0) | (c.known ? kKnown : 0);
+  const bool changed = flags_.at(i) != f || danger_.at(i) != c.danger || height_.at(i) != c.height;
+  flags_.at(i) = f;
+  danger_.at(i) = c.danger;
+  height_.at(i) = c.height;
+  return changed;
+}
+
+CellCost CostGrid::get(std::size_t i) const {
+  const auto f = flags_.at(i);
+  return {static_cast<bool>(f & kBlocked), static_cast<bool>(f & kOffStreet), static_cast<bool>(f & kKnown),
+          danger_.at(i), height_.at(i)};
+}
+
+void CostGrid::setWeights(const CostWeights& w) {
+  weights_ = w;
+  // The same expressions as edgeTo() with a(v) = w_d: the smallest possible step costs.
+  h_straight_ = std::llround(1000.0 * (1.0 * w.distance));
+  h_diag_ = std::llround(1000.0 * (1.4142135623730951 * w.distance));
+}
+
+}  // namespace escort
