@@ -48,4 +48,5 @@ weights:
 planner:
   unknown: optimistic             # unknown cells: optimistic = flat intruder-free street; pessimistic = off-street next to an intruder; optimistic | pessimistic
   danger_radius: 30               # radius of influence of a known intruder on the danger layer (cells); [1, 500]
+  danger_hysteresis: 2             # an intruder is redrawn on the danger layer once it moved this far (cells); [1, 100]
   intruder_memory: 60             # a sighted intruder is forgotten this long after it was last seen (ticks); [1, 1000000]

@@ -100,16 +100,24 @@ void BeliefMap::update(long tick) {
   // Which drawn positions moved, appeared or vanished: recompute the windows around both ends.
   const int R = static_cast<int>(std::ceil(params_.danger_radius));
   std::vector<Cell> moved;
-  for (const auto& [id, cell] : drawn_) {
-    auto it = intruders_.find(id);
-    if (it == intruders_.end() || !(it->second.cell == cell)) moved.push_back(cell);
-  }
+  std::map<int, Cell> drawn;
   for (const auto& [id, k] : intruders_) {
     auto it = drawn_.find(id);
-    if (it == drawn_.end() || !(it->second == k.cell)) moved.push_back(k.cell);
+    // A known intruder is redrawn only once it has moved danger_hysteresis cells (Chebyshev) from
+    // where the layer shows it: a 0.5 cell/tick walker then changes the layer every few ticks
+    // instead of every other tick, for an error of at most that many cells.
+    if (it != drawn_.end() && std::max(std::abs(it->second.x - k.cell.x), std::abs(it->second.y - k.cell.y)) <
+                                  std::max(1, params_.danger_hysteresis)) {
+      drawn[id] = it->second;
+      continue;
+    }
+    if (it != drawn_.end()) moved.push_back(it->second);
+    moved.push_back(k.cell);
+    drawn[id] = k.cell;
   }
-  drawn_.clear();
-  for (const auto& [id, k] : intruders_) drawn_[id] = k.cell;
+  for (const auto& [id, cell] : drawn_)
+    if (!drawn.count(id)) moved.push_back(cell);  // forgotten
+  drawn_.swap(drawn);
   // Merge nearby windows so that a moving intruder costs one window, not two.
   std::vector<std::array<int, 4>> boxes;
   for (const auto& c : moved) {
@@ -137,9 +145,9 @@ void BeliefMap::recomputeDanger(int x0, int y0, int x1, int y1) {
   const int wx1 = std::min(width() - 1, x1 + R), wy1 = std::min(height() - 1, y1 + R);
   cv::Mat src(wy1 - wy0 + 1, wx1 - wx0 + 1, CV_8UC1, cv::Scalar(255));
   bool any = false;
-  for (const auto& [id, k] : intruders_)
-    if (k.cell.x >= wx0 && k.cell.x <= wx1 && k.cell.y >= wy0 && k.cell.y <= wy1)
-      src.at<std::uint8_t>(k.cell.y - wy0, k.cell.x - wx0) = 0, any = true;
+  for (const auto& [id, c] : drawn_)
+    if (c.x >= wx0 && c.x <= wx1 && c.y >= wy0 && c.y <= wy1)
+      src.at<std::uint8_t>(c.y - wy0, c.x - wx0) = 0, any = true;
   cv::Mat dist;
   if (any) cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   for (int y = y0; y <= y1; ++y)

@@ -63,6 +63,7 @@ std::vector<ConfigKey> makeSchema() {
       choice("planner.unknown", "optimistic", {"optimistic", "pessimistic"},
              "unknown cells: optimistic = flat intruder-free street; pessimistic = off-street next to an intruder"),
       num("planner.danger_radius", D, "30", 1, 500, "cells", "radius of influence of a known intruder on the danger layer"),
+      num("planner.danger_hysteresis", I, "2", 1, 100, "cells", "an intruder is redrawn on the danger layer once it moved this far"),
       num("planner.intruder_memory", I, "60", 1, 1000000, "ticks", "a sighted intruder is forgotten this long after it was last seen"),
   };
 }

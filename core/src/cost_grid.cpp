@@ -1,10 +1,25 @@
 #include "escort/core/cost_grid.hpp"
 
+#include <algorithm>
+#include <climits>
+
 namespace escort {
 
 CostGrid::CostGrid(int width, int height, CostWeights weights)
-    : flags_(width, height, 0), danger_(width, height, 0), height_(width, height, 0) {
+    : flags_(width, height, 0),
+      danger_(width, height, 0),
+      height_(width, height, 0),
+      cell_straight_(flags_.size()),
+      cell_diag_(flags_.size()) {
   setWeights(weights);
+}
+
+void CostGrid::cacheCell(std::size_t i) {
+  const std::uint8_t f = flags_.at(i);
+  const double a = weights_.distance + ((f & kOffStreet) ? weights_.traversability : 0.0) +
+                   weights_.distance_transform * (danger_.at(i) / 255.0);
+  cell_straight_[i] = static_cast<std::int32_t>(std::min<Cost>(std::llround(1000.0 * (1.0 * a)), INT32_MAX / 4));
+  cell_diag_[i] = static_cast<std::int32_t>(std::min<Cost>(std::llround(1000.0 * (1.4142135623730951 * a)), INT32_MAX / 4));
 }
 
 bool CostGrid::set(std::size_t i, const CellCost& c) {
@@ -13,6 +28,7 @@ bool CostGrid::set(std::size_t i, const CellCost& c) {
   flags_.at(i) = f;
   danger_.at(i) = c.danger;
   height_.at(i) = c.height;
+  if (changed) cacheCell(i);
   return changed;
 }
 
@@ -27,6 +43,9 @@ void CostGrid::setWeights(const CostWeights& w) {
   // The same expressions as edgeTo() with a(v) = w_d: the smallest possible step costs.
   h_straight_ = std::llround(1000.0 * (1.0 * w.distance));
   h_diag_ = std::llround(1000.0 * (1.4142135623730951 * w.distance));
+  has_gradient_ = w.gradient != 0;
+  for (int d = 0; d < 128; ++d) gradient_table_[d] = std::llround(1000.0 * w.gradient * d);
+  for (std::size_t i = 0; i < flags_.size(); ++i) cacheCell(i);
 }
 
 }  // namespace escort

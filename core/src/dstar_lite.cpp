@@ -20,6 +20,7 @@ void DStarLite::reset() {  // Initialize() of Fig. 4
   std::fill(g_.begin(), g_.end(), kInfiniteCost);
   std::fill(rhs_.begin(), rhs_.end(), kInfiniteCost);
   std::fill(open_.begin(), open_.end(), 0);
+  open_count_ = 0;
   heap_.clear();
   km_ = 0;
   last_ = start_;
@@ -34,12 +35,13 @@ DStarLite::Key DStarLite::calculateKey(std::uint32_t s) const {
 }
 
 void DStarLite::push(std::uint32_t u, Key k) {
-  open_[u] = 1;
+  if (!open_[u]) open_[u] = 1, ++open_count_;
   heap_.push_back({k, u, ++stamp_[u]});
   std::push_heap(heap_.begin(), heap_.end(), Later{});
-  if (heap_.size() > 2 * grid_.size() + 1024) {  // too many stale entries: keep the live ones
+  if (heap_.size() > open_count_ + std::max<std::size_t>(open_count_ / 2, 4096)) {  // a third stale: compact (amortised O(1))
     std::erase_if(heap_, [&](const Entry& e) { return !open_[e.cell] || e.stamp != stamp_[e.cell]; });
     std::make_heap(heap_.begin(), heap_.end(), Later{});
+    if (heap_.capacity() > 2 * heap_.size() + 8192) heap_.shrink_to_fit();
   }
 }
 
@@ -128,12 +130,15 @@ void DStarLite::moveStart(Cell start) {
 void DStarLite::cellsChanged(const std::vector<std::uint32_t>& cells) {
   // A changed cell x changes the edges into x (its blocked/terrain/danger terms) and the edges out
   // of x (the gradient term): the out-edges of x and of its 8 neighbours. Recompute their rhs.
+  // An edge into x only matters to a neighbour's rhs through c(n, x) + g(x): while g(x) is
+  // infinite (x not reached by the search) the neighbours need no repair.
   touched_.clear();
   auto touch = [&](std::uint32_t u) {
     if (!mark_[u]) mark_[u] = 1, touched_.push_back(u);
   };
   for (auto x : cells) {
     touch(x);
+    if (g_[x] >= kInfiniteCost) continue;
     const Cell cx = grid_.cellOf(x);
     for (int k = 0; k < 8; ++k) {
       const Cell cn{cx.x + kNeighbourDx[k], cx.y + kNeighbourDy[k]};

@@ -4,3 +4,6 @@ find_package(benchmark REQUIRED)
 
 add_executable(escort-bench-terrain bench_terrain.cpp)
 target_link_libraries(escort-bench-terrain PRIVATE escort::core benchmark::benchmark)
+
+add_executable(escort-bench-planner bench_planner.cpp)
+target_link_libraries(escort-bench-planner PRIVATE escort::core nlohmann_json::nlohmann_json)

@@ -154,7 +154,7 @@ TEST(CostGrid, followsTheDocumentedFormula) {
   CostGrid grid(3, 1, {2, 0.5, 3, 4});
   grid.set(0, CellCost{false, false, true, 0, 10});
   grid.set(1, CellCost{false, true, true, 51, 30});  // off-street, danger 0.2, 20 levels higher
-  // c = llround(1000 * (1 * (2 + 4 * 1 + 3 * 0.2) + 0.5 * 20)) = 16600
+  // c = llround(1000 * 1 * (2 + 4 * 1 + 3 * 0.2)) + llround(1000 * 0.5 * 20) = 6600 + 10000
   EXPECT_EQ(grid.edge({0, 0}, 0), 16600);
   grid.set(2, CellCost{true});
   EXPECT_EQ(grid.edge({1, 0}, 0), kInfiniteCost);

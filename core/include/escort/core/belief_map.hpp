@@ -9,7 +9,8 @@
 /// - Known intruders with the tick each was last seen; forgotten planner.intruder_memory ticks later.
 /// - Danger layer: D = max(0, 1 - dt / R) from the exact Euclidean distance transform (OpenCV) of
 ///   the known intruder positions, R = planner.danger_radius. A moving intruder changes only the
-///   discs of radius R around where it was and where it is, so only those windows are recomputed.
+///   discs of radius R around where it was and where it is, so only those windows are recomputed;
+///   it is redrawn once it has moved planner.danger_hysteresis cells.
 /// - Obstacles inflated by convoy.size (Euclidean), with a per-cell count of obstacles in range so
 ///   that any change of a cell can be undone exactly.
 ///
@@ -40,6 +41,7 @@ struct BeliefParams {
   double danger_radius = 30;   ///< R, cells
   int inflation = 2;           ///< convoy.size, cells
   long intruder_memory = 60;   ///< ticks
+  int danger_hysteresis = 2;   ///< cells an intruder moves before the danger layer follows it
   CostWeights weights;
 };
 
@@ -94,7 +96,7 @@ class BeliefMap {
   Grid<std::uint8_t> dirty_;
   std::vector<std::uint32_t> changes_;
   std::map<int, Known> intruders_;
-  std::map<int, Cell> drawn_;   // intruder cells the danger layer currently reflects
+  std::map<int, Cell> drawn_;   // intruder cells the danger layer currently shows
   std::vector<Cell> disc_;      // offsets within the inflation radius
   CostGrid costs_;
   std::size_t known_count_ = 0;

@@ -4,8 +4,8 @@
 ///
 /// For a move from cell u to its 8-neighbour v, with step length L (1 straight, sqrt 2 diagonal):
 ///
-///     c(u, v) = infinity                                             if v is blocked
-///     c(u, v) = max(1, llround(1000 * (L * a(v) + w_g * |H(v) - H(u)|)))   otherwise
+///     c(u, v) = infinity                                                    if v is blocked
+///     c(u, v) = max(1, llround(1000 * L * a(v)) + llround(1000 * w_g * |H(v) - H(u)|))   otherwise
 ///     a(v)    = w_d + w_t * T(v) + w_dt * D(v)
 ///
 /// - w_d, w_g, w_dt, w_t: weights.distance, .gradient, .distance_transform, .traversability;
@@ -17,12 +17,15 @@
 /// - blocked: a known obstacle, or within convoy.size cells (Euclidean) of one (inflation).
 ///
 /// Costs are integers (cost units, 1000 per cell of distance at w_d = 1), so that D* Lite and
-/// Dijkstra agree exactly: no floating-point ties. The heuristic is the octile distance with the
+/// Dijkstra agree exactly: no floating-point ties. The two terms are rounded apart so that the cell
+/// term can be cached per cell (straight and diagonal) and the gradient term read from a table. The heuristic is the octile distance with the
 /// smallest straight and diagonal step costs, llround(1000 w_d) and llround(1414.2 w_d), which is
 /// consistent because every step costs at least that.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "escort/core/grid.hpp"
 
@@ -83,15 +86,10 @@ class CostGrid {
   Cost edgeTo(std::size_t u, std::size_t v, bool diagonal) const {
     const std::uint8_t fv = flags_.at(v);
     if (fv & kBlocked) return kInfiniteCost;
-    const double L = diagonal ? 1.4142135623730951 : 1.0;
-    double a = weights_.distance + ((fv & kOffStreet) ? weights_.traversability : 0.0) +
-               weights_.distance_transform * (danger_.at(v) / 255.0);
-    double c = L * a;
-    const std::uint8_t fu = flags_.at(u);
-    if ((fu & kKnown) && (fv & kKnown) && weights_.gradient != 0)
-      c += weights_.gradient * std::abs(static_cast<int>(height_.at(v)) - static_cast<int>(height_.at(u)));
-    const Cost q = std::llround(1000.0 * c);
-    return q < 1 ? 1 : q;
+    Cost c = diagonal ? cell_diag_[v] : cell_straight_[v];
+    if (has_gradient_ && (fv & kKnown) && (flags_.at(u) & kKnown))
+      c += gradient_table_[std::abs(static_cast<int>(height_.at(v)) - static_cast<int>(height_.at(u)))];
+    return c < 1 ? 1 : c;
   }
   /// @brief Consistent octile heuristic between two cells (see the file comment).
   Cost heuristic(Cell a, Cell b) const {
@@ -104,11 +102,15 @@ class CostGrid {
   bool inside(Cell c) const { return flags_.inside(c); }
 
   /// @brief Bytes held per cell.
-  static constexpr std::size_t kBytesPerCell = 3;
+  static constexpr std::size_t kBytesPerCell = 3 + 2 * sizeof(std::int32_t);
 
  private:
+  void cacheCell(std::size_t i);
   static constexpr std::uint8_t kBlocked = 1, kOffStreet = 2, kKnown = 4;
   Grid<std::uint8_t> flags_, danger_, height_;
+  std::vector<std::int32_t> cell_straight_, cell_diag_;  // llround(1000 L a(v))
+  std::array<Cost, 128> gradient_table_{};               // llround(1000 w_g dH)
+  bool has_gradient_ = false;
   CostWeights weights_;
   Cost h_straight_ = 1000, h_diag_ = 1414;
 };

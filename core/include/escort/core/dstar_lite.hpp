@@ -59,7 +59,9 @@ class DStarLite {
   Key calculateKey(std::uint32_t s) const;
   void updateVertex(std::uint32_t u);
   void push(std::uint32_t u, Key k);
-  void remove(std::uint32_t u) { open_[u] = 0; }
+  void remove(std::uint32_t u) {
+    if (open_[u]) open_[u] = 0, --open_count_;
+  }
   bool topEntry(Entry& e);  // drops stale entries; false when the queue is empty
   Cost bestSuccessor(std::uint32_t u) const;  // min over succ of c(u, s') + g(s')
   void computeShortestPath();
@@ -72,6 +74,7 @@ class DStarLite {
   std::vector<std::uint32_t> stamp_;
   std::vector<std::uint8_t> open_;
   std::vector<Entry> heap_;
+  std::size_t open_count_ = 0;
   std::vector<std::uint32_t> touched_;  // scratch for cellsChanged
   std::vector<std::uint8_t> mark_;
   std::size_t expanded_ = 0;
