@@ -9,3 +9,6 @@ target_link_libraries(escort_tools_convert PUBLIC escort::dds nlohmann_json::nlo
 
 add_executable(escort-spy src/escort_spy.cpp)
 target_link_libraries(escort-spy PRIVATE escort_tools_convert)
+
+add_executable(escort-sim src/escort_sim.cpp)
+target_link_libraries(escort-sim PRIVATE escort::core nlohmann_json::nlohmann_json)

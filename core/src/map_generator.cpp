@@ -9,23 +9,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "escort/core/error.hpp"
+#include "escort/core/rng.hpp"
 
 namespace escort {
 namespace {
-
-// splitmix64: a tiny, fully specified generator, so that "same seed, same bytes" holds on every
-// standard library (std::uniform_*_distribution is implementation-defined).
-struct SplitMix {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return (next() >> 11) * (1.0 / 9007199254740992.0); }  // [0, 1)
-  int range(int lo, int hi) { return lo + static_cast<int>(uniform() * (hi - lo + 1)); }  // [lo, hi]
-};
 
 struct Perlin {
   std::array<int, 512> p{};

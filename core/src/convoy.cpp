@@ -1,0 +1,95 @@
+#include "escort/core/convoy.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace escort {
+namespace {
+using SteadyClock = std::chrono::steady_clock;
+double us(SteadyClock::time_point a, SteadyClock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+}  // namespace
+
+ConvoyBrain::ConvoyBrain(const TerrainMap& map, const MissionParams& params)
+    : p_(params),
+      pose_{map.start.x + 0.5, map.start.y + 0.5, 0, 0, 0},
+      goal_(map.goal),
+      belief_(map.width(), map.height(), params.belief),
+      sensor_(map.width(), map.height()),
+      planner_(std::make_unique<DStarLite>(belief_.costs(), map.start, map.goal)) {
+  pose_.heading = std::atan2(map.goal.y - map.start.y, map.goal.x - map.start.x);
+}
+
+ConvoyOutputs ConvoyBrain::step(const ConvoyInputs& in) {
+  ConvoyOutputs out;
+  const auto t0 = SteadyClock::now();
+  const auto& terrain = *in.terrain;
+  const Cell here = cellAt(pose_.x, pose_.y);
+  // Own sensing: terrain and intruders within r_convoy, in line of sight.
+  {
+    const auto& seen = sensor_.sense(terrain, here, p_.r_convoy);
+    std::vector<std::uint32_t> cells;
+    std::vector<std::uint8_t> values;
+    for (auto i : seen)
+      if (!belief_.known(i)) cells.push_back(i), values.push_back(terrain.at(i));
+    belief_.applyPatch(cells, values);
+    std::vector<IntruderSighting> own;
+    for (const auto& intr : *in.intruders) {
+      if (std::hypot(intr.x - pose_.x, intr.y - pose_.y) > p_.r_convoy) continue;
+      const Cell c = cellAt(intr.x, intr.y);
+      if (terrain.inside(c) && lineOfSight(terrain, here, c)) own.push_back({intr.id, intr.x, intr.y});
+    }
+    belief_.applySightings(in.tick, own);
+  }
+  const auto t1 = SteadyClock::now();
+  // The scouts' reports of the previous tick.
+  for (const auto& r : in.reports) {
+    belief_.applyPatch(r.patch.cells, r.patch.values);
+    belief_.applySightings(r.tick, r.sightings);
+  }
+  if (in.weights && !(*in.weights == belief_.costs().weights())) {
+    belief_.setWeights(*in.weights);
+    planner_->weightsChanged();
+  }
+  const auto t2 = SteadyClock::now();
+  belief_.update(in.tick);
+  const auto changes = belief_.takeChanges();
+  out.changed_cells = changes.size();
+  const auto t3 = SteadyClock::now();
+  planner_->moveStart(here);
+  planner_->cellsChanged(changes);
+  out.plan = planner_->plan();
+  const auto t4 = SteadyClock::now();
+  timing_ = {us(t0, t1), us(t1, t2), us(t2, t3), us(t3, t4)};
+
+  // Follow the plan: advance v_convoy cells along the polyline of cell centres.
+  const double gx = goal_.x + 0.5, gy = goal_.y + 0.5;
+  arrived_ = arrived_ || std::hypot(gx - pose_.x, gy - pose_.y) <= p_.goal_tolerance;
+  Behaviour behaviour = Behaviour::STOPPED;
+  double moved = 0;
+  if (!arrived_ && out.plan.status == PlanStatus::OK) {
+    behaviour = Behaviour::FOLLOW_PLAN;
+    double budget = p_.v_convoy;
+    const double x0 = pose_.x, y0 = pose_.y;
+    for (std::size_t k = 1; k < out.plan.path.size() && budget > 1e-12; ++k) {
+      const double wx = out.plan.path[k].x + 0.5, wy = out.plan.path[k].y + 0.5;
+      const double dx = wx - pose_.x, dy = wy - pose_.y, d = std::hypot(dx, dy);
+      if (d <= budget) {
+        pose_.x = wx, pose_.y = wy, budget -= d;
+      } else {
+        pose_.x += dx / d * budget, pose_.y += dy / d * budget, budget = 0;
+      }
+    }
+    moved = std::hypot(pose_.x - x0, pose_.y - y0);
+    if (moved > 1e-9) pose_.heading = std::atan2(pose_.y - y0, pose_.x - x0);
+    arrived_ = std::hypot(gx - pose_.x, gy - pose_.y) <= p_.goal_tolerance;
+  }
+  pose_.v = moved;
+  pose_.omega = 0;
+  out.arrived = arrived_;
+  out.state = {kConvoyId, pose_, behaviour};
+  return out;
+}
+
+}  // namespace escort

@@ -1,0 +1,322 @@
+#include "escort/core/scout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <cstdio>
+#include <cstdlib>
+
+#include "escort/core/terrain.hpp"
+
+namespace escort {
+namespace {
+
+constexpr double kTwoPi = 2 * M_PI;
+
+// Cells of the Bresenham segment from a to b, a excluded.
+template <typename F>
+bool forSegment(Cell a, Cell b, F&& f) {
+  const int dx = std::abs(b.x - a.x), sx = a.x < b.x ? 1 : -1;
+  const int dy = -std::abs(b.y - a.y), sy = a.y < b.y ? 1 : -1;
+  int err = dx + dy, x = a.x, y = a.y;
+  while (x != b.x || y != b.y) {
+    const int e2 = 2 * err;
+    if (e2 >= dy) err += dy, x += sx;
+    if (e2 <= dx) err += dx, y += sy;
+    if (!f(Cell{x, y})) return false;
+  }
+  return true;
+}
+
+// Every cell the continuous segment (ax, ay) -> (bx, by) passes, sampled every 0.1 cell.
+template <typename F>
+bool forSwept(double ax, double ay, double bx, double by, F&& f) {
+  const double len = std::hypot(bx - ax, by - ay);
+  const int n = std::max(1, static_cast<int>(std::ceil(len / 0.1)));
+  Cell last = cellAt(ax, ay);
+  for (int i = 1; i <= n; ++i) {
+    const Cell c = cellAt(ax + (bx - ax) * i / n, ay + (by - ay) * i / n);
+    if (c == last) continue;
+    last = c;
+    if (!f(c)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+ScoutControllers ScoutControllers::load(const std::string& dir) {
+  return {FuzzyController(dir + "/scout_speed.fll"), FuzzyController(dir + "/scout_turn_cf.fll"),
+          FuzzyController(dir + "/scout_turn_mc.fll")};
+}
+
+double formationAngle(int self_id, double cx, double cy, const std::vector<RobotState>& ring) {
+  std::vector<std::pair<double, int>> angles;
+  double own = 0;
+  for (const auto& r : ring) {
+    const double a = std::atan2(r.pose.y - cy, r.pose.x - cx);
+    angles.emplace_back(a, r.id);
+    if (r.id == self_id) own = a;
+  }
+  if (angles.size() <= 1) return own;
+  std::sort(angles.begin(), angles.end());
+  const auto it = std::find_if(angles.begin(), angles.end(), [&](const auto& a) { return a.second == self_id; });
+  const std::size_t i = static_cast<std::size_t>(it - angles.begin()), n = angles.size();
+  const double prev = angles[(i + n - 1) % n].first, next = angles[(i + 1) % n].first;
+  double gap = std::fmod(next - prev + 2 * kTwoPi, kTwoPi);
+  if (gap < 1e-9) gap = kTwoPi;  // two scouts: prev == next, go opposite
+  return wrapAngle(prev + gap / 2);
+}
+
+ScoutBrain::ScoutBrain(int id, Pose initial, const MissionParams& params, int w, int h, ScoutControllers c)
+    : id_(id),
+      pose_(initial),
+      p_(params),
+      fz_(std::move(c)),
+      sensor_(w, h),
+      memory_(w, h, 0),
+      known_(w, h, 0) {}
+
+void ScoutBrain::sense(const ScoutInputs& in, ScoutOutputs& out) {
+  const auto& terrain = *in.terrain;
+  const Cell here = cellAt(pose_.x, pose_.y);
+  for (auto i : sensor_.sense(terrain, here, p_.r_scout)) {
+    if (known_.at(i)) continue;
+    known_.at(i) = 1;
+    memory_.at(i) = terrain.at(i);
+    out.patch.cells.push_back(i);
+    out.patch.values.push_back(terrain.at(i));
+  }
+  for (const auto& intr : *in.intruders) {
+    if (std::hypot(intr.x - pose_.x, intr.y - pose_.y) > p_.r_scout_detect) continue;
+    const Cell c = cellAt(intr.x, intr.y);
+    if (terrain.inside(c) && lineOfSight(terrain, here, c)) out.sightings.push_back({intr.id, intr.x, intr.y});
+  }
+}
+
+bool ScoutBrain::stepFree(double nx, double ny) const {
+  auto free = [&](Cell c) { return known_.inside(c) && known_[c] && !isObstacle(memory_[c]); };
+  return forSwept(pose_.x, pose_.y, nx, ny, free);
+}
+
+bool ScoutBrain::wayBlocked(double tx, double ty) const {
+  const double dx = tx - pose_.x, dy = ty - pose_.y, d = std::hypot(dx, dy);
+  if (d < 0.5) return false;
+  const double look = std::min(d, p_.ao_lookahead + pose_.v);
+  auto clear = [&](Cell c) { return known_.inside(c) && (!known_[c] || !isObstacle(memory_[c])); };
+  return !forSwept(pose_.x, pose_.y, pose_.x + dx / d * look, pose_.y + dy / d * look, clear);
+}
+
+bool ScoutBrain::planAround(double gx, double gy) {
+  // A* on the scout's own memory (paper IV.B.5), in a window around the scout and its goal.
+  // Unknown cells count as free; known obstacles are impassable; no corner cutting.
+  // The window is local (kWindow cells around the scout): a far goal is brought onto its edge
+  // along the straight line, and the plan is redone as the scout moves.
+  constexpr double kWindow = 40;
+  const Cell s = cellAt(pose_.x, pose_.y);
+  {
+    const double dx = gx - pose_.x, dy = gy - pose_.y, d = std::hypot(dx, dy);
+    if (d > kWindow) gx = pose_.x + dx / d * kWindow, gy = pose_.y + dy / d * kWindow;
+  }
+  Cell g = cellAt(std::clamp(gx, 0.0, memory_.width() - 1.0), std::clamp(gy, 0.0, memory_.height() - 1.0));
+  const int margin = 12;
+  const int x0 = std::max(0, std::min(s.x, g.x) - margin), y0 = std::max(0, std::min(s.y, g.y) - margin);
+  const int x1 = std::min(memory_.width() - 1, std::max(s.x, g.x) + margin);
+  const int y1 = std::min(memory_.height() - 1, std::max(s.y, g.y) + margin);
+  const int W = x1 - x0 + 1, H = y1 - y0 + 1;
+  auto blocked = [&](int x, int y) {
+    if (x < x0 || y < y0 || x > x1 || y > y1) return true;
+    return known_(x, y) && isObstacle(memory_(x, y));
+  };
+  if (blocked(g.x, g.y)) {  // goal inside an obstacle: the nearest free cell of the window
+    int best = 1 << 30;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        if (!blocked(x, y)) {
+          const int d = (x - g.x) * (x - g.x) + (y - g.y) * (y - g.y);
+          if (d < best) best = d, g = {x, y};
+        }
+  }
+  std::vector<float> dist(static_cast<std::size_t>(W) * H, 1e30f);
+  std::vector<int> parent(static_cast<std::size_t>(W) * H, -1);
+  auto idx = [&](int x, int y) { return (y - y0) * W + (x - x0); };
+  auto h = [&](int x, int y) {
+    const float dx = std::abs(x - g.x), dy = std::abs(y - g.y);
+    return std::max(dx, dy) + 0.41421356f * std::min(dx, dy);
+  };
+  using Q = std::pair<float, int>;
+  std::priority_queue<Q, std::vector<Q>, std::greater<>> open;
+  dist[idx(s.x, s.y)] = 0;
+  open.push({h(s.x, s.y), idx(s.x, s.y)});
+  const int goal_i = idx(g.x, g.y);
+  int best = idx(s.x, s.y);  // when the goal cannot be reached: the reached cell nearest to it
+  float best_h = h(s.x, s.y);
+  while (!open.empty()) {
+    const auto [f, u] = open.top();
+    open.pop();
+    const int ux = u % W + x0, uy = u / W + y0;
+    if (f - h(ux, uy) > dist[u] + 1e-3f) continue;
+    if (h(ux, uy) < best_h) best_h = h(ux, uy), best = u;
+    if (u == goal_i) break;
+    for (int k = 0; k < 8; ++k) {
+      const int vx = ux + kNeighbourDx[k], vy = uy + kNeighbourDy[k];
+      if (blocked(vx, vy)) continue;
+      if (k >= 4 && (blocked(ux + kNeighbourDx[k], uy) || blocked(ux, uy + kNeighbourDy[k]))) continue;
+      const float nd = dist[u] + (k >= 4 ? 1.41421356f : 1.0f);
+      const int v = idx(vx, vy);
+      if (nd < dist[v]) {
+        dist[v] = nd;
+        parent[v] = u;
+        open.push({nd + h(vx, vy), v});
+      }
+    }
+  }
+  ao_path_.clear();
+  for (int v = best; v != -1; v = parent[v]) ao_path_.push_back({v % W + x0, v / W + y0});
+  std::reverse(ao_path_.begin(), ao_path_.end());
+  return ao_path_.size() > 1;
+}
+
+ScoutOutputs ScoutBrain::step(const ScoutInputs& in) {
+  ScoutOutputs out;
+  sense(in, out);
+  const double ds = p_.dSafety();
+  const double cx = in.convoy.pose.x, cy = in.convoy.pose.y;
+  const double dist_c = std::hypot(pose_.x - cx, pose_.y - cy);
+
+  // Behaviour switching with hysteresis (mc_enter > mc_leave).
+  if (mode_ == Behaviour::NONE) mode_ = dist_c > p_.mc_enter * ds ? Behaviour::MOVE_TO_CONVOY : Behaviour::CIRCULAR_FORMATION;
+  else if (mode_ == Behaviour::CIRCULAR_FORMATION && dist_c > p_.mc_enter * ds) mode_ = Behaviour::MOVE_TO_CONVOY;
+  else if (mode_ == Behaviour::MOVE_TO_CONVOY && dist_c < p_.mc_leave * ds) mode_ = Behaviour::CIRCULAR_FORMATION;
+
+  // The goal Rc'.
+  double goal_angle;
+  if (mode_ == Behaviour::CIRCULAR_FORMATION) {
+    std::vector<RobotState> ring;
+    for (const auto& s : in.scouts)
+      if (s.id != id_ && std::hypot(s.pose.x - cx, s.pose.y - cy) <= p_.mc_enter * ds) ring.push_back(s);
+    ring.push_back({id_, pose_, mode_});
+    goal_angle = formationAngle(id_, cx, cy, ring);
+  } else {
+    goal_angle = std::atan2(pose_.y - cy, pose_.x - cx);
+  }
+  const double gx = cx + ds * std::cos(goal_angle), gy = cy + ds * std::sin(goal_angle);
+  out.goal_x = gx;
+  out.goal_y = gy;
+
+  // Obstacle avoidance: enter when the way is blocked, leave once it has been clear for 3 ticks.
+  const bool blocked = wayBlocked(gx, gy) || stuck_ticks_ > 0;
+  if (blocked) {
+    ao_clear_ticks_ = 0;
+    if (!ao_) ao_ = true, ao_replan_in_ = 0;
+  } else if (ao_ && ++ao_clear_ticks_ >= 3) {
+    ao_ = false;
+  }
+  double tx = gx, ty = gy;
+  if (ao_) {
+    // Follow the A* path on the scout's memory. The plan starts at the scout's cell and is redone
+    // every 5 ticks, and whenever the scout is no longer on it.
+    const Cell here = cellAt(pose_.x, pose_.y);
+    auto on_path = [&] {
+      for (std::size_t k = 0; k < ao_path_.size(); ++k)
+        if (ao_path_[k] == here) return k;
+      return ao_path_.size();
+    };
+    std::size_t at = on_path();
+    if (--ao_replan_in_ <= 0 || at >= ao_path_.size() || stuck_ticks_ > 2) {
+      planAround(gx, gy);
+      ao_replan_in_ = 5;
+      at = 0;
+    }
+    // Aim at the farthest of the next waypoints in straight reach through known free cells; the
+    // next one always is (A* moves cut no corner).
+    auto free = [&](Cell c) { return known_.inside(c) && known_[c] && !isObstacle(memory_[c]); };
+    tx = here.x + 0.5, ty = here.y + 0.5;
+    for (std::size_t k = at + 1; k < ao_path_.size() && k <= at + 2 + static_cast<std::size_t>(p_.v_scout); ++k) {
+      if (k == at + 1 || forSwept(pose_.x, pose_.y, ao_path_[k].x + 0.5, ao_path_[k].y + 0.5, free))
+        tx = ao_path_[k].x + 0.5, ty = ao_path_[k].y + 0.5;
+    }
+  }
+
+  // Fuzzy control (paper IV.B.2-4).
+  const double dx = tx - pose_.x, dy = ty - pose_.y, d = std::hypot(dx, dy);
+  const double bearing = std::atan2(dy, dx);
+  const double d_along = dx * std::cos(pose_.heading) + dy * std::sin(pose_.heading);
+  const double dd = prev_d_ ? d_along - *prev_d_ : 0.0;
+  prev_d_ = d_along;
+  double v = pose_.v + fz_.speed(d_along / (2 * p_.v_scout), dd / p_.v_scout) * 0.5 * p_.v_scout;
+  const double goal_speed = ao_ ? p_.v_scout : in.convoy.pose.v;
+  v = std::clamp(v, 0.0, std::min(p_.v_scout, d + goal_speed));
+  const bool near_slot = !ao_ && mode_ == Behaviour::CIRCULAR_FORMATION && d < 2 * p_.v_scout + 2;
+  if (!near_slot)  // a unicycle drives towards what is ahead: turn first, then go
+    v = std::min(v, p_.v_scout * std::max(0.0, std::cos(wrapAngle(bearing - pose_.heading))));
+
+  double omega;
+  if (ao_) {
+    // AO follows its A* path by pure pursuit: turn towards the waypoint, drive once aligned.
+    const double err = wrapAngle(bearing - pose_.heading);
+    omega = std::clamp(err, -p_.omega_max, p_.omega_max);
+    const double align = std::max(0.0, std::cos(err));
+    v = std::min(p_.v_scout, d) * align * align;
+    prev_theta_.reset();
+  } else if (mode_ == Behaviour::MOVE_TO_CONVOY) {
+    const double bearing_c = std::atan2(cy - pose_.y, cx - pose_.x);
+    const double theta = wrapAngle(bearing_c - pose_.heading);
+    const double dtheta = prev_theta_ ? wrapAngle(theta - *prev_theta_) : 0.0;
+    prev_theta_ = theta;
+    omega = std::clamp(pose_.omega + fz_.turn_mc(theta / M_PI, dtheta / p_.omega_max) * 0.5 * p_.omega_max,
+                       -p_.omega_max, p_.omega_max);
+  } else {
+    prev_theta_.reset();
+    const bool convoy_moving = in.convoy.pose.v > 0.05;
+    double ref = bearing, lateral = 0;
+    if (!ao_ && convoy_moving && d < 2 * p_.v_scout + 2) {
+      ref = in.convoy.pose.heading;  // near the slot: keep pace with the convoy, fix the lateral offset
+      lateral = -dx * std::sin(ref) + dy * std::cos(ref);
+    }
+    const double theta = wrapAngle(pose_.heading - ref);
+    omega = (d < 0.3 && !convoy_moving) ? 0.0
+                                        : fz_.turn_cf(theta / (M_PI / 2), lateral / (2 * p_.v_scout)) * p_.omega_max;
+  }
+
+  // Unicycle step; never into an unknown or obstacle cell.
+  Pose next = pose_;
+  next.heading = wrapAngle(pose_.heading + omega);
+  next.omega = omega;
+  for (double scale : {1.0, 0.5, 0.25, 0.0}) {
+    const double step = v * scale;
+    const double nx = pose_.x + step * std::cos(next.heading), ny = pose_.y + step * std::sin(next.heading);
+    if (scale == 0.0 || stepFree(nx, ny)) {
+      next.x = scale == 0.0 ? pose_.x : nx;
+      next.y = scale == 0.0 ? pose_.y : ny;
+      next.v = step;
+      break;
+    }
+  }
+  if (std::getenv("ESCORT_DEBUG_SCOUT") && std::atoi(std::getenv("ESCORT_DEBUG_SCOUT")) == id_)
+    std::fprintf(stderr, "tick %ld s%d pos (%.2f,%.2f) h %.2f ao %d path %zu next %zu target (%.1f,%.1f) goal (%.1f,%.1f) v %.2f->%.2f om %.2f free %d\n",
+                 in.tick, id_, pose_.x, pose_.y, pose_.heading, ao_, ao_path_.size(), std::size_t{0}, tx, ty, gx, gy, v, next.v, omega,
+                 stepFree(pose_.x + v * std::cos(next.heading), pose_.y + v * std::sin(next.heading)));
+  stuck_ticks_ = (v > 0.05 && next.v < 1e-9) ? stuck_ticks_ + 1 : 0;
+  pose_ = next;
+  out.state = {id_, pose_, behaviour()};
+  return out;
+}
+
+Pose initialScoutPose(const TerrainMap& map, int id, int n) {
+  const double a = 2 * M_PI * (id - 1) / std::max(1, n);
+  const double sx = map.start.x + 0.5, sy = map.start.y + 0.5;
+  for (double r = 4; r < 60; r += 1) {
+    for (double da = 0; da < M_PI; da += 0.2) {
+      for (double sgn : {1.0, -1.0}) {
+        const double aa = a + sgn * da;
+        const double x = sx + r * std::cos(aa), y = sy + r * std::sin(aa);
+        const Cell c = cellAt(x, y);
+        if (map.cells.inside(c) && !isObstacle(map.cells[c])) return {x, y, aa, 0, 0};
+      }
+    }
+  }
+  return {sx, sy, a, 0, 0};
+}
+
+}  // namespace escort

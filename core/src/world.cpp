@@ -1,0 +1,142 @@
+#include "escort/core/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+namespace escort {
+
+const char* toString(Outcome o) {
+  switch (o) {
+    case Outcome::GOAL_REACHED: return "goal_reached";
+    case Outcome::TIMEOUT: return "timeout";
+    case Outcome::CONVOY_LOST: return "convoy_lost";
+    case Outcome::RUNNING: break;
+  }
+  return "running";
+}
+
+World::World(TerrainMap map, const MissionParams& params) : map_(std::move(map)), p_(params) {
+  intruders_ = placeIntruders(map_, p_);
+  for (const auto& s : intruders_) brains_.emplace_back(s, p_.seed, p_);
+}
+
+double World::distanceToGoal(const Pose& c) const {
+  return std::hypot(map_.goal.x + 0.5 - c.x, map_.goal.y + 0.5 - c.y);
+}
+
+void World::score(long tick, const RobotState& convoy, const std::vector<RobotState>& scouts) {
+  auto& m = metrics_;
+  m.ticks = tick + 1;
+  // Convoy path, street deviations, trajectory digest.
+  const Cell cc = cellAt(convoy.pose.x, convoy.pose.y);
+  if (have_last_pose_) {
+    m.convoy_path_length += std::hypot(convoy.pose.x - last_convoy_.x, convoy.pose.y - last_convoy_.y);
+    const Cell lc = cellAt(last_convoy_.x, last_convoy_.y);
+    if (map_.cells.inside(lc) && map_.cells.inside(cc) && isStreet(map_.cells[lc]) && !isStreet(map_.cells[cc]))
+      ++m.street_deviations;
+  }
+  last_convoy_ = convoy.pose;
+  have_last_pose_ = true;
+  auto mix = [&](std::int64_t v) {
+    for (int b = 0; b < 8; ++b) m.trajectory_digest = (m.trajectory_digest ^ ((v >> (8 * b)) & 0xFF)) * 1099511628211ULL;
+  };
+  mix(std::llround(convoy.pose.x * 1e6));
+  mix(std::llround(convoy.pose.y * 1e6));
+
+  // Exposure and contacts.
+  std::vector<RobotState> robots{convoy};
+  robots.insert(robots.end(), scouts.begin(), scouts.end());
+  std::set<std::pair<int, int>> seen_now;
+  std::set<int> exposed;
+  for (const auto& intr : intruders_)
+    for (int id : robotsSeenBy(map_.cells, intr, robots, p_.r_I)) {
+      seen_now.insert({intr.id, id});
+      exposed.insert(id);
+      if (!seen_last_.count({intr.id, id})) {
+        if (id == kConvoyId) ++m.convoy_contacts;
+        else ++m.scout_contacts, ++m.scout_contacts_per_scout[id];
+      }
+    }
+  for (int id : exposed) {
+    if (id == kConvoyId) ++m.convoy_exposure;
+    else ++m.scout_exposure, ++m.scout_exposure_per_scout[id];
+  }
+  seen_last_.swap(seen_now);
+  for (const auto& s : scouts) {
+    m.scout_exposure_per_scout.try_emplace(s.id, 0);
+    m.scout_contacts_per_scout.try_emplace(s.id, 0);
+  }
+
+  // Formation quality.
+  if (!scouts.empty()) {
+    const double ds = p_.dSafety();
+    std::vector<double> angles;
+    for (const auto& s : scouts) {
+      const double r = std::hypot(s.pose.x - convoy.pose.x, s.pose.y - convoy.pose.y);
+      radial_sum_ += std::abs(r - ds);
+      ++radial_n_;
+      m.formation.radial_error_max = std::max(m.formation.radial_error_max, std::abs(r - ds));
+      angles.push_back(std::atan2(s.pose.y - convoy.pose.y, s.pose.x - convoy.pose.x));
+    }
+    std::sort(angles.begin(), angles.end());
+    const double ideal = 2 * M_PI / static_cast<double>(angles.size());
+    double largest = 0;
+    for (std::size_t i = 0; i < angles.size(); ++i) {
+      const double gap = angles.size() == 1 ? 2 * M_PI
+                                            : std::fmod(angles[(i + 1) % angles.size()] - angles[i] + 4 * M_PI, 2 * M_PI);
+      largest = std::max(largest, gap);
+      spacing_sum_ += std::abs(gap - ideal) / ideal;
+      ++spacing_n_;
+    }
+    arc_sum_ += largest;
+    ++m.formation.ticks;
+    m.formation.largest_uncovered_arc_max = std::max(m.formation.largest_uncovered_arc_max, largest);
+    m.formation.radial_error_mean = radial_sum_ / static_cast<double>(radial_n_);
+    m.formation.spacing_error_mean = spacing_sum_ / static_cast<double>(spacing_n_);
+    m.formation.largest_uncovered_arc_mean = arc_sum_ / static_cast<double>(m.formation.ticks);
+  }
+}
+
+void World::stepIntruders(const RobotState& convoy, const std::vector<RobotState>& scouts) {
+  std::vector<RobotState> robots{convoy};
+  robots.insert(robots.end(), scouts.begin(), scouts.end());
+  for (std::size_t i = 0; i < brains_.size(); ++i) intruders_[i] = brains_[i].step(map_.cells, robots);
+}
+
+void World::finish(Outcome o, long ticks) {
+  metrics_.outcome = o;
+  metrics_.ticks = ticks;
+}
+
+std::string reportJson(const MissionMetrics& m, const std::string& config_json, std::uint64_t seed, int scouts) {
+  nlohmann::ordered_json j;
+  j["outcome"] = toString(m.outcome);
+  j["ticks"] = m.ticks;
+  j["seed"] = seed;
+  j["scouts"] = scouts;
+  j["convoy_path_length"] = m.convoy_path_length;
+  j["street_deviations"] = m.street_deviations;
+  j["convoy_exposure"] = m.convoy_exposure;
+  j["convoy_contacts"] = m.convoy_contacts;
+  j["scout_exposure"] = m.scout_exposure;
+  j["scout_contacts"] = m.scout_contacts;
+  auto& pe = j["scout_exposure_per_scout"] = nlohmann::ordered_json::object();
+  for (const auto& [id, v] : m.scout_exposure_per_scout) pe[std::to_string(id)] = v;
+  auto& pc = j["scout_contacts_per_scout"] = nlohmann::ordered_json::object();
+  for (const auto& [id, v] : m.scout_contacts_per_scout) pc[std::to_string(id)] = v;
+  j["formation"] = {{"radial_error_mean", m.formation.radial_error_mean},
+                    {"radial_error_max", m.formation.radial_error_max},
+                    {"spacing_error_mean", m.formation.spacing_error_mean},
+                    {"largest_uncovered_arc_mean", m.formation.largest_uncovered_arc_mean},
+                    {"largest_uncovered_arc_max", m.formation.largest_uncovered_arc_max}};
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(m.trajectory_digest));
+  j["trajectory_digest"] = hex;
+  j["config"] = nlohmann::ordered_json::parse(config_json);
+  return j.dump(2);
+}
+
+}  // namespace escort
