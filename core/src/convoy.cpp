@@ -1,6 +1,7 @@
 #include "escort/core/convoy.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 namespace escort {
@@ -19,6 +20,36 @@ ConvoyBrain::ConvoyBrain(const TerrainMap& map, const MissionParams& params)
       sensor_(map.width(), map.height()),
       planner_(std::make_unique<DStarLite>(belief_.costs(), map.start, map.goal)) {
   pose_.heading = std::atan2(map.goal.y - map.start.y, map.goal.x - map.start.x);
+}
+
+std::vector<Cell> ConvoyBrain::escapeRoute(Cell from) const {
+  // Breadth-first over cells that are not known obstacles, to the nearest cell the planner does
+  // not consider blocked.
+  const auto& costs = belief_.costs();
+  const int w = costs.width(), h = costs.height();
+  std::vector<int> parent(costs.size(), -2);
+  std::vector<int> queue{static_cast<int>(costs.index(from))};
+  parent[queue[0]] = -1;
+  for (std::size_t head = 0; head < queue.size() && head < 20000; ++head) {
+    const int u = queue[head];
+    const Cell cu{u % w, u / w};
+    if (!costs.blocked(static_cast<std::size_t>(u))) {
+      std::vector<Cell> route;
+      for (int v = u; v != -1; v = parent[v]) route.push_back({v % w, v / w});
+      std::reverse(route.begin(), route.end());
+      return route;
+    }
+    for (int k = 0; k < 8; ++k) {
+      const int nx = cu.x + kNeighbourDx[k], ny = cu.y + kNeighbourDy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+      const int v = ny * w + nx;
+      if (parent[v] != -2) continue;
+      if (belief_.known(static_cast<std::size_t>(v)) && isObstacle(belief_.terrain(static_cast<std::size_t>(v)))) continue;
+      parent[v] = u;
+      queue.push_back(v);
+    }
+  }
+  return {};
 }
 
 ConvoyOutputs ConvoyBrain::step(const ConvoyInputs& in) {
@@ -68,12 +99,17 @@ ConvoyOutputs ConvoyBrain::step(const ConvoyInputs& in) {
   arrived_ = arrived_ || std::hypot(gx - pose_.x, gy - pose_.y) <= p_.goal_tolerance;
   Behaviour behaviour = Behaviour::STOPPED;
   double moved = 0;
-  if (!arrived_ && out.plan.status == PlanStatus::OK) {
+  // An obstacle seen late can leave the convoy inside its own inflation margin (START_BLOCKED):
+  // then it backs out to the nearest cell clear of the margin, and plans again from there.
+  std::vector<Cell> route;
+  if (!arrived_ && out.plan.status == PlanStatus::OK) route = out.plan.path;
+  else if (!arrived_ && out.plan.status == PlanStatus::START_BLOCKED) route = escapeRoute(here);
+  if (route.size() > 1) {
     behaviour = Behaviour::FOLLOW_PLAN;
     double budget = p_.v_convoy;
     const double x0 = pose_.x, y0 = pose_.y;
-    for (std::size_t k = 1; k < out.plan.path.size() && budget > 1e-12; ++k) {
-      const double wx = out.plan.path[k].x + 0.5, wy = out.plan.path[k].y + 0.5;
+    for (std::size_t k = 1; k < route.size() && budget > 1e-12; ++k) {
+      const double wx = route[k].x + 0.5, wy = route[k].y + 0.5;
       const double dx = wx - pose_.x, dy = wy - pose_.y, d = std::hypot(dx, dy);
       if (d <= budget) {
         pose_.x = wx, pose_.y = wy, budget -= d;

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
-#include <cstdio>
-#include <cstdlib>
 
 #include "escort/core/terrain.hpp"
 
@@ -99,27 +97,31 @@ bool ScoutBrain::stepFree(double nx, double ny) const {
   return forSwept(pose_.x, pose_.y, nx, ny, free);
 }
 
-bool ScoutBrain::wayBlocked(double tx, double ty) const {
+bool ScoutBrain::wayBlocked(double tx, double ty, double lookahead) const {
   const double dx = tx - pose_.x, dy = ty - pose_.y, d = std::hypot(dx, dy);
   if (d < 0.5) return false;
-  const double look = std::min(d, p_.ao_lookahead + pose_.v);
+  const double look = std::min(d, lookahead);
   auto clear = [&](Cell c) { return known_.inside(c) && (!known_[c] || !isObstacle(memory_[c])); };
   return !forSwept(pose_.x, pose_.y, pose_.x + dx / d * look, pose_.y + dy / d * look, clear);
 }
 
 bool ScoutBrain::planAround(double gx, double gy) {
-  // A* on the scout's own memory (paper IV.B.5), in a window around the scout and its goal.
-  // Unknown cells count as free; known obstacles are impassable; no corner cutting.
-  // The window is local (kWindow cells around the scout): a far goal is brought onto its edge
-  // along the straight line, and the plan is redone as the scout moves.
-  constexpr double kWindow = 40;
+  // A* on the scout's own memory (paper IV.B.5), in a window around the scout and its goal:
+  // small first, larger when the small one does not reach the goal (a big building).
+  for (const auto& [reach, margin] : {std::pair{150.0, 12}, std::pair{150.0, 40}, std::pair{150.0, 100}})
+    if (planInWindow(gx, gy, reach, margin)) return true;
+  return ao_path_.size() > 1;
+}
+
+bool ScoutBrain::planInWindow(double gx, double gy, double reach, int margin) {
+  // Unknown cells count as free; known obstacles are impassable; no corner cutting. A far goal is
+  // brought to `reach` cells along the straight line; the plan is redone as the scout moves.
   const Cell s = cellAt(pose_.x, pose_.y);
   {
     const double dx = gx - pose_.x, dy = gy - pose_.y, d = std::hypot(dx, dy);
-    if (d > kWindow) gx = pose_.x + dx / d * kWindow, gy = pose_.y + dy / d * kWindow;
+    if (d > reach) gx = pose_.x + dx / d * reach, gy = pose_.y + dy / d * reach;
   }
   Cell g = cellAt(std::clamp(gx, 0.0, memory_.width() - 1.0), std::clamp(gy, 0.0, memory_.height() - 1.0));
-  const int margin = 12;
   const int x0 = std::max(0, std::min(s.x, g.x) - margin), y0 = std::max(0, std::min(s.y, g.y) - margin);
   const int x1 = std::min(memory_.width() - 1, std::max(s.x, g.x) + margin);
   const int y1 = std::min(memory_.height() - 1, std::max(s.y, g.y) + margin);
@@ -151,13 +153,17 @@ bool ScoutBrain::planAround(double gx, double gy) {
   const int goal_i = idx(g.x, g.y);
   int best = idx(s.x, s.y);  // when the goal cannot be reached: the reached cell nearest to it
   float best_h = h(s.x, s.y);
+  bool found = false;
   while (!open.empty()) {
     const auto [f, u] = open.top();
     open.pop();
     const int ux = u % W + x0, uy = u / W + y0;
     if (f - h(ux, uy) > dist[u] + 1e-3f) continue;
     if (h(ux, uy) < best_h) best_h = h(ux, uy), best = u;
-    if (u == goal_i) break;
+    if (u == goal_i) {
+      found = true;
+      break;
+    }
     for (int k = 0; k < 8; ++k) {
       const int vx = ux + kNeighbourDx[k], vy = uy + kNeighbourDy[k];
       if (blocked(vx, vy)) continue;
@@ -174,7 +180,7 @@ bool ScoutBrain::planAround(double gx, double gy) {
   ao_path_.clear();
   for (int v = best; v != -1; v = parent[v]) ao_path_.push_back({v % W + x0, v / W + y0});
   std::reverse(ao_path_.begin(), ao_path_.end());
-  return ao_path_.size() > 1;
+  return found;
 }
 
 ScoutOutputs ScoutBrain::step(const ScoutInputs& in) {
@@ -205,11 +211,15 @@ ScoutOutputs ScoutBrain::step(const ScoutInputs& in) {
   out.goal_y = gy;
 
   // Obstacle avoidance: enter when the way is blocked, leave once it has been clear for 3 ticks.
-  const bool blocked = wayBlocked(gx, gy) || stuck_ticks_ > 0;
+  // Like a bug algorithm, AO is left only once the scout is nearer the goal than where it met the
+  // obstacle, or the whole straight way is clear: no ping-pong at a concave building.
+  const double goal_dist = std::hypot(gx - pose_.x, gy - pose_.y);
+  const bool blocked = wayBlocked(gx, gy, p_.ao_lookahead + pose_.v) || stuck_ticks_ > 0;
   if (blocked) {
     ao_clear_ticks_ = 0;
-    if (!ao_) ao_ = true, ao_replan_in_ = 0;
-  } else if (ao_ && ++ao_clear_ticks_ >= 3) {
+    if (!ao_) ao_ = true, ao_replan_in_ = 0, ao_entry_dist_ = goal_dist;
+  } else if (ao_ && ++ao_clear_ticks_ >= 3 &&
+             (goal_dist < ao_entry_dist_ - 1.0 || !wayBlocked(gx, gy, goal_dist))) {
     ao_ = false;
   }
   double tx = gx, ty = gy;
@@ -293,10 +303,6 @@ ScoutOutputs ScoutBrain::step(const ScoutInputs& in) {
       break;
     }
   }
-  if (std::getenv("ESCORT_DEBUG_SCOUT") && std::atoi(std::getenv("ESCORT_DEBUG_SCOUT")) == id_)
-    std::fprintf(stderr, "tick %ld s%d pos (%.2f,%.2f) h %.2f ao %d path %zu next %zu target (%.1f,%.1f) goal (%.1f,%.1f) v %.2f->%.2f om %.2f free %d\n",
-                 in.tick, id_, pose_.x, pose_.y, pose_.heading, ao_, ao_path_.size(), std::size_t{0}, tx, ty, gx, gy, v, next.v, omega,
-                 stepFree(pose_.x + v * std::cos(next.heading), pose_.y + v * std::sin(next.heading)));
   stuck_ticks_ = (v > 0.05 && next.v < 1e-9) ? stuck_ticks_ + 1 : 0;
   pose_ = next;
   out.state = {id_, pose_, behaviour()};

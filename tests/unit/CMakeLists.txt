@@ -5,6 +5,7 @@ escort_add_unit_test(test_core
   core/test_intruder_layer.cpp
   core/test_map_generator.cpp
   core/test_map_io.cpp
+  core/test_scout.cpp
   core/test_terrain.cpp
   core/test_visibility.cpp
 )

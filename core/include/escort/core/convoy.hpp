@@ -58,6 +58,8 @@ class ConvoyBrain {
   const Timing& timing() const { return timing_; }
 
  private:
+  std::vector<Cell> escapeRoute(Cell from) const;
+
   MissionParams p_;
   Pose pose_;
   Cell goal_;

@@ -11,7 +11,9 @@
 /// - MC move to convoy: beyond mc_enter d_safety; back to CF once within mc_leave d_safety. The
 ///   goal is where the line scout-convoy meets the circle of radius d_safety.
 /// - AO avoid obstacle: when a known obstacle lies within ao_lookahead cells on the way to the
-///   goal, follow an A* path on the scout's own memory until the way is clear for 3 ticks.
+///   goal, follow an A* path on the scout's own memory (pure pursuit of its waypoints) until the
+///   way has been clear for 3 ticks and the scout is nearer the goal than where it met the
+///   obstacle (or the whole straight way is clear), as a bug algorithm leaves a wall.
 ///
 /// Motion: unicycle, speed in [0, v_scout], turn rate in [-omega_max, omega_max]; the speed change
 /// and turn rate come from the Takagi-Sugeno controllers of fuzzy.hpp (IV.B.2-4):
@@ -79,8 +81,9 @@ class ScoutBrain {
 
  private:
   void sense(const ScoutInputs& in, ScoutOutputs& out);
-  bool wayBlocked(double tx, double ty) const;
+  bool wayBlocked(double tx, double ty, double lookahead) const;
   bool planAround(double gx, double gy);
+  bool planInWindow(double gx, double gy, double reach, int margin);
   bool stepFree(double nx, double ny) const;
 
   int id_;
@@ -92,6 +95,7 @@ class ScoutBrain {
   Behaviour mode_ = Behaviour::NONE;
   bool ao_ = false;
   int ao_clear_ticks_ = 0;
+  double ao_entry_dist_ = 0;
   std::vector<Cell> ao_path_;
   int ao_replan_in_ = 0;
   int stuck_ticks_ = 0;
