@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
 
 #include "escort/core/error.hpp"
@@ -143,18 +144,32 @@ void BeliefMap::recomputeDanger(int x0, int y0, int x1, int y1) {
   const int R = static_cast<int>(std::ceil(params_.danger_radius));
   const int wx0 = std::max(0, x0 - R), wy0 = std::max(0, y0 - R);
   const int wx1 = std::min(width() - 1, x1 + R), wy1 = std::min(height() - 1, y1 + R);
-  cv::Mat src(wy1 - wy0 + 1, wx1 - wx0 + 1, CV_8UC1, cv::Scalar(255));
-  bool any = false;
+  std::vector<Cell> sources;
   for (const auto& [id, c] : drawn_)
-    if (c.x >= wx0 && c.x <= wx1 && c.y >= wy0 && c.y <= wy1)
-      src.at<std::uint8_t>(c.y - wy0, c.x - wx0) = 0, any = true;
+    if (c.x >= wx0 && c.x <= wx1 && c.y >= wy0 && c.y <= wy1) sources.push_back(c);
+  // The exact Euclidean distance transform of the sources in the window. With a few sources the
+  // direct minimum over them is cheaper than a transform of the whole window; with many, OpenCV's.
   cv::Mat dist;
-  if (any) cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  const bool direct = sources.size() <= 12;
+  if (!sources.empty() && !direct) {
+    cv::Mat src(wy1 - wy0 + 1, wx1 - wx0 + 1, CV_8UC1, cv::Scalar(255));
+    for (const auto& c : sources) src.at<std::uint8_t>(c.y - wy0, c.x - wx0) = 0;
+    cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  }
+  const double R2 = params_.danger_radius * params_.danger_radius;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       std::uint8_t d = 0;
-      if (any) {
-        const double dt = dist.at<float>(y - wy0, x - wx0);
+      if (!sources.empty()) {
+        double dt;
+        if (direct) {
+          int best = INT32_MAX;
+          for (const auto& c : sources) best = std::min(best, (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y));
+          if (best >= R2) dt = params_.danger_radius;
+          else dt = static_cast<double>(std::sqrt(static_cast<float>(best)));
+        } else {
+          dt = dist.at<float>(y - wy0, x - wx0);
+        }
         const double danger = std::max(0.0, 1.0 - dt / params_.danger_radius);
         d = static_cast<std::uint8_t>(std::lround(danger * 255.0));
       }

@@ -37,6 +37,57 @@ bool lineOfSight(const Grid<std::uint8_t>& cells, Cell from, Cell to) {
 
 FootprintSensor::FootprintSensor(int width, int height) : stamp_(width, height, 0) {}
 
+void FootprintSensor::buildRays(double radius) {
+  // Insert every ray (clipped to the disc) into a trie keyed by offset, then flatten it
+  // depth-first with the end of each subtree.
+  struct TrieNode {
+    int dx, dy;
+    std::vector<int> children;
+  };
+  std::vector<TrieNode> trie{{0, 0, {}}};
+  const double r2 = radius * radius;
+  const int R = static_cast<int>(std::ceil(radius));
+  auto insert = [&](int tx, int ty) {
+    int node = 0;
+    bresenham(Cell{0, 0}, Cell{tx, ty}, [&](int x, int y) {
+      if (static_cast<double>(x) * x + static_cast<double>(y) * y > r2) return false;
+      int next = -1;
+      for (int c : trie[node].children)
+        if (trie[c].dx == x && trie[c].dy == y) next = c;
+      if (next < 0) {
+        next = static_cast<int>(trie.size());
+        trie.push_back({x, y, {}});
+        trie[node].children.push_back(next);
+      }
+      node = next;
+      return true;
+    });
+  };
+  for (int i = -R; i <= R; ++i) insert(i, -R), insert(i, R);
+  for (int i = -R + 1; i <= R - 1; ++i) insert(-R, i), insert(R, i);
+  rays_.clear();
+  // Iterative depth-first flattening of the root's subtrees.
+  std::vector<std::pair<int, std::size_t>> stack;  // (trie node, index in rays_)
+  auto emit = [&](int n) {
+    rays_.push_back({static_cast<std::int16_t>(trie[n].dx), static_cast<std::int16_t>(trie[n].dy), 0});
+    stack.push_back({n, rays_.size() - 1});
+  };
+  std::vector<std::size_t> child_pos(trie.size(), 0);
+  for (int c : trie[0].children) {
+    emit(c);
+    while (!stack.empty()) {
+      auto& [n, at] = stack.back();
+      if (child_pos[n] < trie[n].children.size()) {
+        emit(trie[n].children[child_pos[n]++]);
+      } else {
+        rays_[at].skip = static_cast<std::uint32_t>(rays_.size());
+        stack.pop_back();
+      }
+    }
+  }
+  ray_radius_ = radius;
+}
+
 const std::vector<std::uint32_t>& FootprintSensor::sense(const Grid<std::uint8_t>& cells, Cell center,
                                                          double radius) {
   seen_.clear();
@@ -45,31 +96,30 @@ const std::vector<std::uint32_t>& FootprintSensor::sense(const Grid<std::uint8_t
     pass_ = 1;
   }
   if (!cells.inside(center)) return seen_;
-  const double r2 = radius * radius;
-  auto add = [&](int x, int y) {
-    auto& s = stamp_(x, y);
+  if (radius != ray_radius_) buildRays(radius);
+  auto add = [&](std::size_t i) {
+    auto& s = stamp_.at(i);
     if (s != pass_) {
       s = pass_;
-      seen_.push_back(static_cast<std::uint32_t>(cells.index(x, y)));
+      seen_.push_back(static_cast<std::uint32_t>(i));
     }
   };
-  add(center.x, center.y);
-  const int R = static_cast<int>(std::ceil(radius));
-  auto ray = [&](int tx, int ty) {
-    bresenham(center, Cell{tx, ty}, [&](int x, int y) {
-      const double ddx = x - center.x, ddy = y - center.y;
-      if (ddx * ddx + ddy * ddy > r2 || !cells.inside(x, y)) return false;
-      add(x, y);
-      return !isObstacle(cells(x, y));
-    });
-  };
-  for (int i = -R; i <= R; ++i) {
-    ray(center.x + i, center.y - R);
-    ray(center.x + i, center.y + R);
-  }
-  for (int i = -R + 1; i <= R - 1; ++i) {
-    ray(center.x - R, center.y + i);
-    ray(center.x + R, center.y + i);
+  add(cells.index(center));
+  const int w = cells.width(), h = cells.height();
+  const bool interior = center.x - ray_radius_ >= 0 && center.y - ray_radius_ >= 0 && center.x + ray_radius_ < w &&
+                        center.y + ray_radius_ < h;
+  const std::uint8_t* data = cells.data();
+  const std::size_t base = cells.index(center);
+  for (std::size_t k = 0; k < rays_.size();) {
+    const auto& n = rays_[k];
+    const int x = center.x + n.dx, y = center.y + n.dy;
+    if (!interior && (x < 0 || y < 0 || x >= w || y >= h)) {  // off the map: the ray ends
+      k = n.skip;
+      continue;
+    }
+    const std::size_t i = base + static_cast<std::ptrdiff_t>(n.dy) * w + n.dx;
+    add(i);
+    k = isObstacle(data[i]) ? n.skip : k + 1;  // an obstacle is seen, what is behind it is not
   }
   return seen_;
 }

@@ -7,3 +7,6 @@ target_link_libraries(escort-bench-terrain PRIVATE escort::core benchmark::bench
 
 add_executable(escort-bench-planner bench_planner.cpp)
 target_link_libraries(escort-bench-planner PRIVATE escort::core nlohmann_json::nlohmann_json)
+
+add_executable(escort-bench-mission bench_mission.cpp)
+target_link_libraries(escort-bench-mission PRIVATE escort::core nlohmann_json::nlohmann_json)

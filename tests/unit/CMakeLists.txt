@@ -2,11 +2,14 @@ escort_add_unit_test(test_core
   core/test_belief_map.cpp
   core/test_config.cpp
   core/test_dstar_lite.cpp
+  core/test_intruder.cpp
   core/test_intruder_layer.cpp
   core/test_map_generator.cpp
   core/test_map_io.cpp
+  core/test_mission.cpp
   core/test_scout.cpp
   core/test_terrain.cpp
   core/test_visibility.cpp
 )
 target_link_libraries(test_core PRIVATE escort::opencv)
+target_link_libraries(test_core PRIVATE nlohmann_json::nlohmann_json)

@@ -20,7 +20,10 @@ bool lineOfSight(const Grid<std::uint8_t>& cells, Cell from, Cell to);
 ///
 /// Casts one Bresenham ray from the centre to every cell of the square of half-size ceil(radius)
 /// around it; a ray stops after the first obstacle it meets. On an obstacle-free map the result
-/// is exactly the disc. Reuses its internal buffers: keep one Footprint per robot.
+/// is exactly the disc. The rays do not depend on where the robot is, so they are built once per
+/// radius as a prefix tree of cell offsets, laid out in depth-first order: sensing is one linear
+/// scan that skips the subtree behind each obstacle, and visits a cell shared by many rays once.
+/// Reuses its internal buffers: keep one FootprintSensor per robot.
 class FootprintSensor {
  public:
   /// @brief Sensor for maps of @p width x @p height cells.
@@ -29,9 +32,17 @@ class FootprintSensor {
   const std::vector<std::uint32_t>& sense(const Grid<std::uint8_t>& cells, Cell center, double radius);
 
  private:
+  struct RayNode {
+    std::int16_t dx, dy;   // offset from the centre
+    std::uint32_t skip;    // index just past this node's subtree
+  };
+  void buildRays(double radius);
+
   Grid<std::uint32_t> stamp_;  // cell was added during pass number stamp_
   std::uint32_t pass_ = 0;
   std::vector<std::uint32_t> seen_;
+  double ray_radius_ = -1;
+  std::vector<RayNode> rays_;
 };
 
 }  // namespace escort
