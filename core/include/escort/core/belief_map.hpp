@@ -83,6 +83,8 @@ class BeliefMap {
   };
   const std::map<int, Known>& knownIntruders() const { return intruders_; }
   std::size_t knownCount() const { return known_count_; }
+  /// @brief Bytes per cell of the belief's own layers (terrain, known, obstacle count, danger, dirty).
+  static constexpr std::size_t kBytesPerCell = 1 + 1 + 2 + 1 + 1;
 
  private:
   void refreshCell(std::size_t i);

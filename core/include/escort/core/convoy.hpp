@@ -56,6 +56,8 @@ class ConvoyBrain {
     double sensing_us = 0, fusion_us = 0, danger_us = 0, planning_us = 0;
   };
   const Timing& timing() const { return timing_; }
+  /// @brief Bytes per cell held for planning: belief layers, cost grid, D* Lite (heap included).
+  double plannerBytesPerCell() const { return BeliefMap::kBytesPerCell + CostGrid::kBytesPerCell + planner_->bytesPerCell(); }
 
  private:
   std::vector<Cell> escapeRoute(Cell from) const;
