@@ -3,9 +3,13 @@
      (or the one named by ESCORT_QOS_FILE). Topic profiles are named after the topic.
      Why these values:
      - lease 1 s / announcement 0.25 s: a killed peer is noticed in about 1 s, not 20 s.
-     - escort/pose: MANUAL_BY_TOPIC liveliness, asserted by every write, plus DEADLINE: robot death
-       detection that does not suffer Fast DDS bug #4373 (AUTOMATIC / MANUAL_BY_PARTICIPANT can
-       hide one dead writer while others of the same kind live).
+     - escort/pose: MANUAL_BY_TOPIC liveliness, asserted by every write and every 250 ms by each
+       robot (a lockstep tick may take longer than the lease), plus DEADLINE: robot death detection
+       that does not suffer Fast DDS bug #4373 (AUTOMATIC / MANUAL_BY_PARTICIPANT can hide one dead
+       writer while others of the same kind live). Depth 1, transient local: a world that starts
+       late still receives each robot's hello; in lockstep one pose per tick is in flight.
+     - keyed topics: unlimited instances (Fast DDS allows 10 by default; a map has more tiles and a
+       team more robots).
      - patches and sightings: reliable keep-all, so the convoy's belief never misses a cell.
      - terrain, plan, params, status: transient local, so late joiners get the current state. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -55,11 +59,11 @@
     </data_reader>
 
     <data_writer profile_name="escort/terrain">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="escort/terrain">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
 
@@ -73,37 +77,39 @@
     </data_reader>
 
     <data_writer profile_name="escort/pose">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
         <deadline><period><sec>2</sec></period></deadline>
       </qos>
     </data_writer>
     <data_reader profile_name="escort/pose">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>1</sec></lease_duration></liveliness>
         <deadline><period><sec>2</sec></period></deadline>
       </qos>
     </data_reader>
 
     <data_writer profile_name="escort/map_patch">
-      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_writer>
     <data_reader profile_name="escort/map_patch">
-      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_reader>
 
     <data_writer profile_name="escort/sightings">
-      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_writer>
     <data_reader profile_name="escort/sightings">
-      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_reader>
 

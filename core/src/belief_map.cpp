@@ -92,6 +92,8 @@ void BeliefMap::applySightings(long tick, const std::vector<IntruderSighting>& s
   for (const auto& s : sightings) {
     const Cell c{static_cast<int>(std::floor(s.x)), static_cast<int>(std::floor(s.y))};
     if (!terrain_.inside(c)) continue;
+    auto it = intruders_.find(s.id);
+    if (it != intruders_.end() && it->second.last_seen > tick) continue;  // a newer sighting is kept
     intruders_[s.id] = {c, tick};
   }
 }

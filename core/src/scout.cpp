@@ -309,9 +309,8 @@ ScoutOutputs ScoutBrain::step(const ScoutInputs& in) {
   return out;
 }
 
-Pose initialScoutPose(const TerrainMap& map, int id, int n) {
+Pose initialScoutPose(const TerrainMap& map, double sx, double sy, int id, int n) {
   const double a = 2 * M_PI * (id - 1) / std::max(1, n);
-  const double sx = map.start.x + 0.5, sy = map.start.y + 0.5;
   for (double r = 4; r < 60; r += 1) {
     for (double da = 0; da < M_PI; da += 0.2) {
       for (double sgn : {1.0, -1.0}) {

@@ -106,6 +106,15 @@ void World::stepIntruders(const RobotState& convoy, const std::vector<RobotState
   for (std::size_t i = 0; i < brains_.size(); ++i) intruders_[i] = brains_[i].step(map_.cells, robots);
 }
 
+Outcome World::judge(long tick, const RobotState& convoy) {
+  const bool arrived = distanceToGoal(convoy.pose) <= p_.goal_tolerance;
+  stopped_ticks_ = convoy.behaviour == Behaviour::STOPPED ? stopped_ticks_ + 1 : 0;
+  if (arrived) finish(Outcome::GOAL_REACHED, tick + 1);
+  else if (stopped_ticks_ >= kConvoyLostTicks) finish(Outcome::CONVOY_LOST, tick + 1);
+  else if (tick + 1 >= p_.max_ticks) finish(Outcome::TIMEOUT, tick + 1);
+  return metrics_.outcome;
+}
+
 void World::finish(Outcome o, long ticks) {
   metrics_.outcome = o;
   metrics_.ticks = ticks;

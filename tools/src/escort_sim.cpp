@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
       if (!out) throw escort::UsageError("cannot write report " + report_file);
       out << report << "\n";
     }
-    if (!picture_file.empty()) escort::savePicturePng(escort::renderMission(mission), picture_file, 1);
+    if (!picture_file.empty()) escort::savePicturePng(escort::renderMission(escort::pictureOf(mission)), picture_file, 1);
     std::printf("outcome %s after %ld ticks (%.2f s): path %.1f cells, %ld street deviations, convoy exposure %ld "
                 "(%ld contacts), scout exposure %ld (%ld contacts), formation radial error %.2f cells\n",
                 escort::toString(m.outcome), m.ticks, wall, m.convoy_path_length, m.street_deviations,

@@ -40,9 +40,6 @@ struct TickBreakdown {
   double world_s = 0;       ///< scoring and the intruders' step
 };
 
-/// @brief Whether the convoy may go this many ticks without a plan before it is declared lost.
-inline constexpr long kConvoyLostTicks = 100;
-
 /// @brief A mission in one process.
 class MissionRunner {
  public:
@@ -88,12 +85,25 @@ class MissionRunner {
   PlanResult last_plan_;
   TickBreakdown breakdown_;
   long tick_ = 0;
-  long no_plan_ticks_ = 0;
+};
+
+/// @brief What a picture of a mission shows; filled from a MissionRunner or from DDS samples.
+struct MissionPicture {
+  const TerrainMap* map = nullptr;
+  const Grid<std::uint8_t>* known = nullptr;  ///< sensed cells (nullptr: all)
+  std::vector<Pose> trajectory;               ///< the convoy's positions so far
+  std::vector<Cell> plan;                     ///< its current plan
+  Pose convoy;
+  std::vector<RobotState> scouts;
+  std::vector<IntruderState> intruders;
+  MissionParams params;
 };
 
 /// @brief A picture of a mission (paper Fig. 12a-b): the terrain, dimmed where the team has not
 /// sensed it, the convoy's path so far in blue, its current plan in red, scouts in green with
 /// their sensor circles, intruders in red with theirs.
-Grid<std::uint32_t> renderMission(const MissionRunner& mission);
+Grid<std::uint32_t> renderMission(const MissionPicture& picture);
+/// @brief The picture of @p mission now.
+MissionPicture pictureOf(const MissionRunner& mission);
 
 }  // namespace escort

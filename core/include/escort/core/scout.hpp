@@ -102,8 +102,12 @@ class ScoutBrain {
   std::optional<double> prev_d_, prev_theta_;
 };
 
-/// @brief Scout @p id's start pose (1-based of @p n): on a small circle around the convoy's start,
-/// on a free cell.
-Pose initialScoutPose(const TerrainMap& map, int id, int n);
+/// @brief Scout @p id's start pose (1-based of @p n): on a small circle around (@p cx, @p cy), on
+/// the nearest free cell.
+Pose initialScoutPose(const TerrainMap& map, double cx, double cy, int id, int n);
+/// @brief Scout @p id's start pose around the convoy's start.
+inline Pose initialScoutPose(const TerrainMap& map, int id, int n) {
+  return initialScoutPose(map, map.start.x + 0.5, map.start.y + 0.5, id, n);
+}
 
 }  // namespace escort

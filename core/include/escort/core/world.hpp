@@ -16,6 +16,9 @@
 
 namespace escort {
 
+/// @brief How long the convoy may stand without a plan before it is declared lost, ticks.
+inline constexpr long kConvoyLostTicks = 100;
+
 /// @brief How a mission ended.
 enum class Outcome { RUNNING, GOAL_REACHED, TIMEOUT, CONVOY_LOST };
 /// @brief "running", "goal_reached", "timeout", "convoy_lost".
@@ -59,6 +62,10 @@ class World {
   void score(long tick, const RobotState& convoy, const std::vector<RobotState>& scouts);
   /// @brief Steps every intruder once, pursuing the robots at their current poses.
   void stepIntruders(const RobotState& convoy, const std::vector<RobotState>& scouts);
+  /// @brief Decides, after score(), whether the mission ends at tick @p tick: goal_reached when
+  /// the convoy is within goal_tolerance of the goal, convoy_lost after kConvoyLostTicks ticks
+  /// standing STOPPED short of it, timeout at max_ticks. Returns the outcome (RUNNING to go on).
+  Outcome judge(long tick, const RobotState& convoy);
   /// @brief Ends the mission with @p o at @p ticks.
   void finish(Outcome o, long ticks);
 
@@ -73,6 +80,7 @@ class World {
   MissionMetrics metrics_;
   std::set<std::pair<int, int>> seen_last_;  // (intruder, robot) pairs seen at the previous tick
   bool have_last_pose_ = false;
+  long stopped_ticks_ = 0;
   Pose last_convoy_;
   double radial_sum_ = 0, spacing_sum_ = 0, arc_sum_ = 0;
   long radial_n_ = 0, spacing_n_ = 0;
