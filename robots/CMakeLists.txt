@@ -1,1 +1,9 @@
-# escort-convoy and escort-scout arrive with the distributed runtime (issue 5).
+# robots: one process per robot (DDS adapters around core's brains).
+add_library(escort_robot_link STATIC src/robot_link.cpp)
+target_link_libraries(escort_robot_link PUBLIC escort::dds escort::core)
+
+add_executable(escort-convoy src/convoy_main.cpp)
+target_link_libraries(escort-convoy PRIVATE escort_robot_link)
+
+add_executable(escort-scout src/scout_main.cpp)
+target_link_libraries(escort-scout PRIVATE escort_robot_link)

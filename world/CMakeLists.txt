@@ -1,1 +1,3 @@
-# escort-world arrives with the distributed runtime (issue 5).
+# escort-world: the world-authority process (a DDS adapter around core's World).
+add_executable(escort-world src/main.cpp src/world_app.cpp)
+target_link_libraries(escort-world PRIVATE escort::dds escort::core)

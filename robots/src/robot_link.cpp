@@ -1,0 +1,112 @@
+#include "robot_link.hpp"
+
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "escort/idl/escortPubSubTypes.h"
+#include "escort/idl/watch.hpp"
+
+namespace escort::robots {
+
+namespace fdds = eprosima::fastdds::dds;
+using SteadyClock = std::chrono::steady_clock;
+
+RobotLink::RobotLink(int domain, int robot_id, double wait_s) : id_(robot_id), wait_s_(wait_s) {
+  participant_ = std::make_unique<dds::Participant>(domain, dds::robotParticipantName(robot_id));
+  auto& p = *participant_;
+  terrain_r_ = p.reader(p.topic<msg::TerrainTilePubSubType>(dds::topic::kTerrain));
+  clock_r_ = p.reader(p.topic<msg::ClockPubSubType>(dds::topic::kClock));
+  pose_w_ = p.writer(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose));
+  started_ = last_assert_ = SteadyClock::now();
+}
+
+void RobotLink::keepAlive() {
+  const auto now = SteadyClock::now();
+  if (now - last_assert_ > std::chrono::milliseconds(250)) {
+    pose_w_->assert_liveliness();
+    last_assert_ = now;
+  }
+}
+
+void RobotLink::checkWorld() {
+  fdds::SubscriptionMatchedStatus st;
+  clock_r_->get_subscription_matched_status(st);
+  const auto now = SteadyClock::now();
+  if (st.current_count > 0) {
+    world_seen_ = true;
+    unmatched_ = false;
+    return;
+  }
+  if (!world_seen_) {
+    if (now - started_ > std::chrono::duration<double>(wait_s_))
+      throw WorldLost("no escort-world on domain " + std::to_string(participant_->domain()) + " after " +
+                      std::to_string(static_cast<int>(wait_s_)) + " s");
+    return;
+  }
+  if (!unmatched_) unmatched_ = true, unmatched_since_ = now;
+  if (now - unmatched_since_ > std::chrono::seconds(3))
+    throw WorldLost("the world has gone (its clock writer disappeared); stopping");
+}
+
+TerrainMap RobotLink::waitTerrain() {
+  dds::TerrainAssembler assembler;
+  msg::TerrainTile t;
+  fdds::SampleInfo info;
+  while (!dds::stopRequested()) {
+    keepAlive();
+    if (terrain_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000)))
+      while (terrain_r_->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK)
+        if (info.valid_data) assembler.add(t);
+    if (assembler.complete()) return assembler.map();
+    if (SteadyClock::now() - started_ > std::chrono::duration<double>(wait_s_))
+      throw WorldLost("no terrain from escort-world on domain " + std::to_string(participant_->domain()) + " after " +
+                      std::to_string(static_cast<int>(wait_s_)) + " s (" + std::to_string(assembler.tiles()) + " of " +
+                      std::to_string(assembler.tileCount()) + " tiles)");
+  }
+  throw WorldLost("stopped before the terrain arrived");
+}
+
+std::optional<msg::Clock> RobotLink::nextClock(double timeout_s) {
+  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
+  msg::Clock c;
+  fdds::SampleInfo info;
+  while (!dds::stopRequested()) {
+    if (clock_r_->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) return c;
+      continue;
+    }
+    keepAlive();
+    checkWorld();
+    if (SteadyClock::now() >= deadline) return std::nullopt;
+    clock_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 50'000'000));
+  }
+  return std::nullopt;
+}
+
+void RobotLink::idle() {
+  keepAlive();
+  checkWorld();
+}
+
+void RobotLink::hello(const RobotState& s) { publishPose(s, msg::HELLO_TICK); }
+
+void RobotLink::publishPose(const RobotState& s, std::uint64_t tick) {
+  auto m = dds::toMsg(s, tick);
+  if (!pose_w_->write(&m)) throw Error("DDS: write on escort/pose failed");
+  last_assert_ = SteadyClock::now();
+}
+
+std::optional<RobotState> RobotLink::poseIn(const msg::Clock& c, int id) {
+  for (const auto& p : c.poses())
+    if (p.robot_id() == id) return dds::fromMsg(p);
+  return std::nullopt;
+}
+
+bool RobotLink::inRoster(const msg::Clock& c, int id) {
+  return std::find(c.roster().begin(), c.roster().end(), id) != c.roster().end();
+}
+
+}  // namespace escort::robots

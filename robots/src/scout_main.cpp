@@ -1,0 +1,101 @@
+// escort-scout: one scout robot as its own process, calling core's ScoutBrain and nothing else.
+#include <chrono>
+#include <cstdio>
+
+#include "escort/core/cli.hpp"
+#include "escort/core/scout.hpp"
+#include "escort/idl/escortPubSubTypes.h"
+#include "robot_link.hpp"
+
+int main(int argc, char** argv) {
+  return escort::runMain("escort-scout", [&] {
+    CLI::App app{"escort-scout: one scout of a distributed escort mission (paper IV.B): senses, keeps the\n"
+                 "formation around the convoy and reports map patches and intruder sightings over DDS."};
+    escort::ConfigOptions cfg;
+    escort::addConfigOptions(app, cfg);
+    int id = 0;
+    std::optional<int> domain;
+    double wait_s = 30;
+    app.add_option("--id", id, "scout id, 1..64")->required()->check(CLI::Range(1, 64));
+    app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
+    app.add_option("--wait", wait_s, "seconds to wait for the world")->capture_default_str();
+    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+    const auto config = cfg.load();
+    const auto params = escort::missionParams(config);
+    escort::dds::installStopSignals();
+    const std::string me = "escort-scout-" + std::to_string(id);
+    try {
+      escort::robots::RobotLink link(escort::dds::resolveDomain(domain), id, wait_s);
+      auto& p = link.participant();
+      auto* patch_w = p.writer(p.topic<escort::msg::MapPatchPubSubType>(escort::dds::topic::kMapPatch));
+      auto* sight_w = p.writer(p.topic<escort::msg::SightingsPubSubType>(escort::dds::topic::kSightings));
+      const auto map = link.waitTerrain();
+      const int n = std::max(params.scouts, id);
+      auto brain = std::make_unique<escort::ScoutBrain>(id, escort::initialScoutPose(map, id, n), params, map.width(),
+                                                        map.height());
+      escort::RobotState state{id, brain->pose(), escort::Behaviour::NONE};
+      link.hello(state);
+      bool joined = false, placed = false;
+      auto last_hello = std::chrono::steady_clock::now();
+      std::uint64_t last_tick = escort::msg::HELLO_TICK, seq = 0;
+      std::fprintf(stderr, "%s: terrain %d x %d received, announced\n", me.c_str(), map.width(), map.height());
+      while (!escort::dds::stopRequested()) {
+        auto clock = link.nextClock(0.5);
+        if (!clock) {
+          if (!joined && std::chrono::steady_clock::now() - last_hello > std::chrono::seconds(1)) {
+            link.hello(state);
+            last_hello = std::chrono::steady_clock::now();
+          }
+          continue;
+        }
+        if (clock->finished()) {
+          std::fprintf(stderr, "%s: mission finished\n", me.c_str());
+          return 0;
+        }
+        if (last_tick != escort::msg::HELLO_TICK && clock->tick() <= last_tick) continue;
+        if (!escort::robots::RobotLink::inRoster(*clock, id)) {
+          if (joined) std::fprintf(stderr, "%s: dropped from the roster at tick %llu; announcing again\n", me.c_str(),
+                                   static_cast<unsigned long long>(clock->tick()));
+          joined = false;
+          if (!placed && clock->tick() > 0) {  // joining a running mission: start next to the convoy
+            if (auto convoy = escort::robots::RobotLink::poseIn(*clock, escort::kConvoyId)) {
+              brain = std::make_unique<escort::ScoutBrain>(
+                  id, escort::initialScoutPose(map, convoy->pose.x, convoy->pose.y, id, n), params, map.width(),
+                  map.height());
+              state = {id, brain->pose(), escort::Behaviour::NONE};
+            }
+          }
+          placed = true;
+          link.hello(state);
+          last_hello = std::chrono::steady_clock::now();
+          continue;
+        }
+        if (!joined) std::fprintf(stderr, "%s: in the roster from tick %llu\n", me.c_str(),
+                                  static_cast<unsigned long long>(clock->tick()));
+        joined = placed = true;
+        last_tick = clock->tick();
+        escort::ScoutInputs in;
+        in.tick = static_cast<long>(clock->tick());
+        in.terrain = &map.cells;
+        const auto intruders = escort::dds::fromMsg(clock->intruders());
+        in.intruders = &intruders;
+        in.convoy = escort::robots::RobotLink::poseIn(*clock, escort::kConvoyId)
+                        .value_or(escort::RobotState{escort::kConvoyId, {}, escort::Behaviour::NONE});
+        for (const auto& pose : clock->poses())
+          if (pose.robot_id() != escort::kConvoyId) in.scouts.push_back(escort::dds::fromMsg(pose));
+        const auto out = brain->step(in);
+        state = out.state;
+        auto patch = escort::dds::toMsg(id, clock->tick(), seq, out.patch);
+        auto sightings = escort::dds::toMsg(id, clock->tick(), seq, out.sightings);
+        ++seq;
+        if (!patch_w->write(&patch) || !sight_w->write(&sightings))
+          throw escort::Error("DDS: write of the scout's reports failed");
+        link.publishPose(state, clock->tick());
+      }
+      return 0;
+    } catch (const escort::robots::WorldLost& e) {
+      std::fprintf(stderr, "%s: %s\n", me.c_str(), e.what());
+      return 1;
+    }
+  });
+}

@@ -1,0 +1,269 @@
+#include "world_app.hpp"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "escort/core/error.hpp"
+#include "escort/core/map_io.hpp"
+#include "escort/core/mission.hpp"
+#include "escort/idl/convert.hpp"
+#include "escort/idl/escortPubSubTypes.h"
+
+namespace escort::world {
+
+namespace fdds = eprosima::fastdds::dds;
+using SteadyClock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+namespace {
+const eprosima::fastrtps::Duration_t kPoll(0, 50'000'000);  // 50 ms
+}
+
+WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
+    : config_(config),
+      params_(missionParams(config)),
+      opt_(std::move(options)),
+      world_(std::move(map), params_),
+      known_(world_.map().width(), world_.map().height(), 0) {
+  participant_ = std::make_unique<dds::Participant>(opt_.domain, "escort-world", &watch_);
+  auto& p = *participant_;
+  clock_w_ = p.writer(p.topic<msg::ClockPubSubType>(dds::topic::kClock));
+  terrain_w_ = p.writer(p.topic<msg::TerrainTilePubSubType>(dds::topic::kTerrain));
+  intruders_w_ = p.writer(p.topic<msg::IntrudersPubSubType>(dds::topic::kIntruders));
+  status_w_ = p.writer(p.topic<msg::StatusPubSubType>(dds::topic::kStatus));
+  pose_r_ = p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_,
+                     fdds::StatusMask::liveliness_changed());
+  plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
+  patch_r_ = p.reader(p.topic<msg::MapPatchPubSubType>(dds::topic::kMapPatch));
+}
+
+WorldApp::~WorldApp() = default;
+
+void WorldApp::drainPoses(std::uint64_t tick, std::map<int, RobotState>* got) {
+  msg::RobotPose m;
+  fdds::SampleInfo info;
+  while (pose_r_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    watch_.bind(info.publication_handle, m.robot_id());
+    const int id = m.robot_id();
+    if (m.tick() == msg::HELLO_TICK) {
+      if (!current_.count(id)) joining_[id] = dds::fromMsg(m);
+    } else if (got && m.tick() == tick && current_.count(id)) {
+      (*got)[id] = dds::fromMsg(m);
+    } else if (got && opt_.rate_hz && current_.count(id)) {
+      (*got)[id] = dds::fromMsg(m);  // free-running: the latest pose of each robot
+    }
+  }
+}
+
+void WorldApp::drainPatches() {
+  msg::MapPatch m;
+  fdds::SampleInfo info;
+  while (patch_r_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
+    if (info.valid_data)
+      for (auto i : m.cell_index())
+        if (i < known_.size()) known_.at(i) = 1;
+  msg::Plan plan;
+  while (plan_r_->take_next_sample(&plan, &info) == ReturnCode_t::RETCODE_OK)
+    if (info.valid_data) {
+      plan_.clear();
+      for (const auto& w : plan.path()) plan_.push_back({w.x(), w.y()});
+    }
+}
+
+void WorldApp::dropDead() {
+  for (int id : watch_.takeDead()) {
+    joining_.erase(id);
+    if (current_.erase(id) && !opt_.quiet)
+      std::fprintf(stderr, "escort-world: %s lost (liveliness / participant gone); dropped from the roster\n",
+                   dds::robotParticipantName(id).c_str());
+  }
+}
+
+void WorldApp::publishClock(std::uint64_t tick, bool finished) {
+  msg::Clock c;
+  c.tick(tick);
+  for (const auto& [id, s] : current_) {
+    c.roster().push_back(id);
+    c.poses().push_back(dds::toMsg(s, tick - 1));
+  }
+  c.reporters(std::vector<int32_t>(reporters_.begin(), reporters_.end()));
+  for (const auto& s : world_.intruders()) c.intruders().push_back(dds::toMsg(s));
+  c.lockstep(!opt_.rate_hz.has_value());
+  c.finished(finished);
+  if (!clock_w_->write(&c)) throw Error("DDS: write on escort/clock failed");
+  msg::Intruders in;
+  in.tick(tick);
+  in.intruders(c.intruders());
+  intruders_w_->write(&in);
+}
+
+void WorldApp::publishStatus(std::uint64_t tick, msg::MissionPhase phase, const std::string& report) {
+  msg::Status s;
+  s.tick(tick);
+  s.phase(phase);
+  const auto& m = world_.metrics();
+  if (auto it = current_.find(kConvoyId); it != current_.end()) {
+    s.convoy_x(it->second.pose.x);
+    s.convoy_y(it->second.pose.y);
+    s.distance_to_goal(world_.distanceToGoal(it->second.pose));
+  }
+  s.convoy_contacts(static_cast<std::uint32_t>(m.convoy_contacts));
+  s.scout_contacts(static_cast<std::uint32_t>(m.scout_contacts));
+  s.report_json(report);
+  status_w_->write(&s);
+}
+
+bool WorldApp::waitForTeam() {
+  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(opt_.wait_s);
+  int last_count = -1;
+  while (!dds::stopRequested()) {
+    pose_r_->wait_for_unread_message(kPoll);
+    drainPoses(0, nullptr);
+    dropDead();
+    const int scouts = static_cast<int>(std::count_if(joining_.begin(), joining_.end(), [](auto& kv) { return kv.first != kConvoyId; }));
+    const bool convoy = joining_.count(kConvoyId) > 0;
+    if (!opt_.quiet && scouts + convoy != last_count) {
+      std::fprintf(stderr, "escort-world: waiting for the team: convoy %s, %d of %d scouts\n", convoy ? "ready" : "missing",
+                   scouts, opt_.scouts);
+      last_count = scouts + convoy;
+    }
+    publishStatus(0, msg::WAITING);
+    if (convoy && scouts >= opt_.scouts) break;
+    if (SteadyClock::now() > deadline) {
+      if (!convoy) {
+        std::fprintf(stderr, "escort-world: no convoy after %.0f s: is escort-convoy running on domain %d?\n", opt_.wait_s,
+                     opt_.domain);
+        return false;
+      }
+      std::fprintf(stderr, "escort-world: starting with %d of %d scouts after %.0f s\n", scouts, opt_.scouts, opt_.wait_s);
+      break;
+    }
+  }
+  return !dds::stopRequested();
+}
+
+bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) {
+  // Lockstep: every roster robot's pose of this tick, or its death. Free-running: one period.
+  const auto period_end =
+      SteadyClock::now() + std::chrono::duration<double>(opt_.rate_hz ? 1.0 / *opt_.rate_hz : 0.0);
+  while (!dds::stopRequested()) {
+    drainPoses(tick, &got);
+    dropDead();
+    if (!current_.count(kConvoyId)) return false;
+    if (opt_.rate_hz) {
+      if (SteadyClock::now() >= period_end) return true;
+      std::this_thread::sleep_for(1ms);
+      continue;
+    }
+    bool all = true;
+    for (const auto& [id, s] : current_)
+      if (!got.count(id)) all = false;
+    if (all) return true;
+    pose_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 20'000'000));
+  }
+  return false;
+}
+
+void WorldApp::finishMission() {
+  const auto report = reportJson(world_.metrics(), config_.toJson(), params_.seed, params_.scouts);
+  if (!opt_.report_file.empty()) {
+    std::ofstream out(opt_.report_file);
+    if (!out) throw UsageError("cannot write report " + opt_.report_file);
+    out << report << "\n";
+  }
+  if (!opt_.picture_file.empty()) {
+    drainPatches();
+    MissionPicture pic;
+    pic.map = &world_.map();
+    pic.known = &known_;
+    pic.trajectory = trajectory_;
+    pic.plan = plan_;
+    if (auto it = current_.find(kConvoyId); it != current_.end()) pic.convoy = it->second.pose;
+    for (const auto& [id, s] : current_)
+      if (id != kConvoyId) pic.scouts.push_back(s);
+    pic.intruders = world_.intruders();
+    pic.params = params_;
+    savePicturePng(renderMission(pic), opt_.picture_file, 1);
+  }
+  if (!opt_.stats_file.empty() && !rtt_us_.empty()) {
+    auto v = rtt_us_;
+    std::sort(v.begin(), v.end());
+    std::ofstream(opt_.stats_file) << "{\"ticks\": " << v.size() << ", \"tick_rtt_p50_us\": " << v[v.size() / 2]
+                                   << ", \"tick_rtt_p99_us\": " << v[std::min(v.size() - 1, v.size() * 99 / 100)]
+                                   << "}\n";
+  }
+  publishStatus(static_cast<std::uint64_t>(world_.metrics().ticks), msg::FINISHED, report);
+}
+
+int WorldApp::run() {
+  for (auto& t : dds::toTiles(world_.map()))
+    if (!terrain_w_->write(&t)) throw Error("DDS: write on escort/terrain failed");
+  if (!opt_.quiet)
+    std::fprintf(stderr, "escort-world: domain %d, map %d x %d published as %zu tiles, %s\n", opt_.domain,
+                 world_.map().width(), world_.map().height(), dds::toTiles(world_.map()).size(),
+                 opt_.rate_hz ? "free-running" : "lockstep");
+  if (!waitForTeam()) return dds::stopRequested() ? 0 : 1;
+  current_ = joining_;
+  joining_.clear();
+  std::uint64_t k = 0;
+  for (; !dds::stopRequested(); ++k) {
+    const auto t0 = SteadyClock::now();
+    publishClock(k, false);
+    std::map<int, RobotState> got;
+    if (!collectPoses(k, got)) {
+      if (dds::stopRequested()) break;
+      world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k));  // the convoy process died
+      break;
+    }
+    rtt_us_.push_back(std::chrono::duration<double, std::micro>(SteadyClock::now() - t0).count());
+    // Robots in the roster without a pose (free-running start) keep their last one.
+    for (auto& [id, s] : current_)
+      if (got.count(id)) s = got[id];
+    const RobotState convoy = current_.at(kConvoyId);
+    std::vector<RobotState> scouts;
+    reporters_.clear();
+    for (const auto& [id, s] : current_)
+      if (id != kConvoyId) scouts.push_back(s), reporters_.push_back(id);
+    if (!opt_.rate_hz) {  // in lockstep every roster scout reported this tick
+      reporters_.clear();
+      for (const auto& [id, s] : got)
+        if (id != kConvoyId) reporters_.push_back(id);
+    }
+    trajectory_.push_back(convoy.pose);
+    world_.score(static_cast<long>(k), convoy, scouts);
+    const auto outcome = world_.judge(static_cast<long>(k), convoy);
+    publishStatus(k, outcome == Outcome::RUNNING ? msg::RUNNING : msg::FINISHED);
+    if (!opt_.quiet && k % 100 == 0)
+      std::fprintf(stderr, "escort-world: tick %5llu  to goal %7.1f  convoy contacts %3ld  scout contacts %4ld  roster %zu\n",
+                   static_cast<unsigned long long>(k), world_.distanceToGoal(convoy.pose),
+                   world_.metrics().convoy_contacts, world_.metrics().scout_contacts, current_.size());
+    if (outcome != Outcome::RUNNING) break;
+    world_.stepIntruders(convoy, scouts);
+    for (auto& [id, s] : joining_) current_[id] = s;  // joiners act from the next tick
+    joining_.clear();
+  }
+  if (dds::stopRequested() && world_.metrics().outcome == Outcome::RUNNING) {
+    std::fprintf(stderr, "escort-world: stopped at tick %llu\n", static_cast<unsigned long long>(k));
+    publishClock(k + 1, true);
+    return 0;
+  }
+  finishMission();
+  publishClock(k + 1, true);
+  clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  const auto& m = world_.metrics();
+  std::printf("outcome %s after %ld ticks: path %.1f cells, %ld street deviations, convoy exposure %ld (%ld contacts), "
+              "scout exposure %ld (%ld contacts)\n",
+              toString(m.outcome), m.ticks, m.convoy_path_length, m.street_deviations, m.convoy_exposure,
+              m.convoy_contacts, m.scout_exposure, m.scout_contacts);
+  return 0;
+}
+
+}  // namespace escort::world

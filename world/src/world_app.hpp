@@ -1,0 +1,67 @@
+#pragma once
+/// @file world_app.hpp
+/// @brief escort-world: the world authority as a DDS process (the Fast DDS examples' XxxApp shape).
+/// It owns the true terrain (published as transient-local tiles), the intruders and the clock, and
+/// scores the mission with the same core World the in-process MissionRunner uses.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "escort/core/config.hpp"
+#include "escort/core/world.hpp"
+#include "escort/idl/dds.hpp"
+#include "escort/idl/escort.h"
+#include "escort/idl/watch.hpp"
+
+namespace escort::world {
+
+/// @brief Options of escort-world beyond the mission's Config.
+struct WorldOptions {
+  int domain = 0;
+  int scouts = 8;              ///< robots expected before tick 0: the convoy and this many scouts
+  double wait_s = 30;          ///< how long to wait for them
+  std::optional<double> rate_hz;  ///< free-running mode; lockstep when empty
+  std::string report_file;
+  std::string picture_file;
+  std::string stats_file;      ///< tick round-trip statistics (JSON), for the benchmarks
+  bool quiet = false;
+};
+
+class WorldApp {
+ public:
+  WorldApp(const Config& config, TerrainMap map, WorldOptions options);
+  ~WorldApp();
+  /// @brief Runs the mission to its end (or a stop signal). Returns the process exit code.
+  int run();
+
+ private:
+  bool waitForTeam();
+  bool collectPoses(std::uint64_t tick, std::map<int, RobotState>& got);
+  void drainPoses(std::uint64_t tick, std::map<int, RobotState>* got);
+  void drainPatches();
+  void publishClock(std::uint64_t tick, bool finished);
+  void publishStatus(std::uint64_t tick, msg::MissionPhase phase, const std::string& report = "");
+  void dropDead();
+  void finishMission();
+
+  Config config_;
+  MissionParams params_;
+  WorldOptions opt_;
+  World world_;
+  dds::PeerWatch watch_;
+  std::unique_ptr<dds::Participant> participant_;
+  eprosima::fastdds::dds::DataWriter *clock_w_ = nullptr, *terrain_w_ = nullptr, *intruders_w_ = nullptr,
+                                     *status_w_ = nullptr;
+  eprosima::fastdds::dds::DataReader *pose_r_ = nullptr, *plan_r_ = nullptr, *patch_r_ = nullptr;
+
+  std::map<int, RobotState> current_;  // roster: pose at tick k-1 (hello pose for a joiner)
+  std::map<int, RobotState> joining_;  // hello received, joins at the next tick
+  std::vector<long> reporters_;        // scouts that acted at the previous tick
+  std::vector<Pose> trajectory_;
+  std::vector<Cell> plan_;
+  Grid<std::uint8_t> known_;
+  std::vector<double> rtt_us_;
+};
+
+}  // namespace escort::world
