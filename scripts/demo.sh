@@ -1,18 +1,15 @@
 #!/usr/bin/env bash
-# make demo: a default mission on this machine.
+# make demo: a default mission on this machine: the world, the convoy and 8 scouts as separate
+# processes over Fast DDS (escort-launch), then the report and a picture of the finished mission.
 set -euo pipefail
 build=${1:-build}
-bin="$build/bin"
 out="$build/demo"
 mkdir -p "$out"
-if [[ -x $bin/escort-launch ]]; then
-  "$bin/escort-launch" --scouts 8 --report "$out/report.json" --picture "$out/mission.png"
-  echo "report:  $out/report.json"
-  echo "picture: $out/mission.png"
-else
-  # The distributed runtime (escort-launch) is not built yet: show the terrain of the default mission.
-  "$bin/escort-map" generate --seed 1 -o "$out/map.png"
-  "$bin/escort-map" info "$out/map.png"
-  "$bin/escort-map" render "$out/map.png" -o "$out/map_view.png"
-  echo "picture: $out/map_view.png"
-fi
+rc=0
+"$build/bin/escort-launch" --scouts 8 --report "$out/report.json" --picture "$out/mission.png" --logs "$out/logs" || rc=$?
+echo
+echo "== report ($out/report.json)"
+cat "$out/report.json"
+echo
+echo "picture of the finished mission: $out/mission.png"
+exit $rc

@@ -12,3 +12,8 @@ target_link_libraries(escort-spy PRIVATE escort_tools_convert)
 
 add_executable(escort-sim src/escort_sim.cpp)
 target_link_libraries(escort-sim PRIVATE escort::core nlohmann_json::nlohmann_json)
+
+add_executable(escort-launch src/escort_launch.cpp)
+target_link_libraries(escort-launch PRIVATE escort::dds nlohmann_json::nlohmann_json)
+# The launcher starts these from its own directory.
+add_dependencies(escort-launch escort-world escort-convoy escort-scout)
