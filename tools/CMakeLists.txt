@@ -17,3 +17,6 @@ add_executable(escort-launch src/escort_launch.cpp)
 target_link_libraries(escort-launch PRIVATE escort::dds nlohmann_json::nlohmann_json)
 # The launcher starts these from its own directory.
 add_dependencies(escort-launch escort-world escort-convoy escort-scout)
+
+add_executable(escort-ctl src/escort_ctl.cpp)
+target_link_libraries(escort-ctl PRIVATE escort::dds nlohmann_json::nlohmann_json)

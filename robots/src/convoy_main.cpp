@@ -92,7 +92,13 @@ int main(int argc, char** argv) {
       auto& p = link.participant();
       ReportInbox inbox(p.reader(p.topic<escort::msg::MapPatchPubSubType>(escort::dds::topic::kMapPatch)),
                         p.reader(p.topic<escort::msg::SightingsPubSubType>(escort::dds::topic::kSightings)));
-      auto* params_r = p.reader(p.topic<escort::msg::ParamsPubSubType>(escort::dds::topic::kParams));
+      auto* params_topic = p.topic<escort::msg::ParamsPubSubType>(escort::dds::topic::kParams);
+      auto* params_r = p.reader(params_topic);
+      // The convoy echoes the weights in force (transient local), so that escort-ctl get/set see
+      // them for as long as the convoy lives, whoever set them.
+      auto* params_w = p.writer(params_topic);
+      auto echo = escort::dds::toMsg(0, params.belief.weights);
+      params_w->write(&echo);
       auto* plan_w = p.writer(p.topic<escort::msg::PlanPubSubType>(escort::dds::topic::kPlan));
       const auto map = link.waitTerrain();
       escort::ConvoyBrain brain(map, params);
@@ -152,6 +158,7 @@ int main(int argc, char** argv) {
           if (info.valid_data && pm.revision() > params_revision) {
             params_revision = pm.revision();
             in.weights = escort::dds::fromMsg(pm);
+            params_w->write(&pm);
             std::fprintf(stderr, "escort-convoy: new weights (revision %llu) at tick %llu\n",
                          static_cast<unsigned long long>(pm.revision()), static_cast<unsigned long long>(k));
           }

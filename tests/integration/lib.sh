@@ -43,3 +43,12 @@ wait_pid() {  # wait_pid PID SECONDS: waits for PID to exit, returns its exit co
   done
   return 124
 }
+
+wait_log() {  # wait_log FILE PATTERN SECONDS: waits until FILE has a line matching PATTERN
+  local file=$1 pattern=$2 secs=$3
+  for _ in $(seq $((secs * 10))); do
+    grep -q -- "$pattern" "$file" 2>/dev/null && return 0
+    sleep 0.1
+  done
+  return 1
+}

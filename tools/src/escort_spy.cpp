@@ -153,6 +153,12 @@ int main(int argc, char** argv) {
     hz->add_option("topic", topic, "topic to read")->required();
     hz->add_option("--seconds", window, "measuring window")->capture_default_str();
 
+    auto* wait = app.add_subcommand("wait", "wait until the mission reaches a tick (escort/status); exit 1 on timeout");
+    long wait_tick = 0;
+    double wait_timeout = 60;
+    wait->add_option("tick", wait_tick, "the tick to wait for")->required();
+    wait->add_option("--timeout", wait_timeout, "give up after this many seconds")->capture_default_str();
+
     auto* pub = app.add_subcommand("pub", "publish samples (pose only for now)");
     std::string what;
     int id = 1, pub_count = 1;
@@ -180,6 +186,22 @@ int main(int argc, char** argv) {
     if (*echo) {
       const auto n = readers().at(topicKey(topic))(p, count, timeout, [](const auto& j) { std::cout << j.dump() << std::endl; });
       return (timeout > 0 && n == 0) ? 1 : 0;
+    }
+    if (*wait) {
+      auto* r = p.reader(p.topic<escort::msg::StatusPubSubType>(escort::dds::topic::kStatus));
+      const auto until = SteadyClock::now() + std::chrono::duration<double>(wait_timeout);
+      escort::msg::Status st;
+      fdds::SampleInfo info;
+      while (SteadyClock::now() < until && !escort::dds::stopRequested()) {
+        r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+        while (r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
+          if (info.valid_data && (static_cast<long>(st.tick()) >= wait_tick || st.phase() == escort::msg::FINISHED)) {
+            std::printf("tick %llu\n", static_cast<unsigned long long>(st.tick()));
+            return static_cast<long>(st.tick()) >= wait_tick ? 0 : 1;
+          }
+      }
+      std::fprintf(stderr, "escort-spy: tick %ld not reached in %.0f s\n", wait_tick, wait_timeout);
+      return 1;
     }
     if (*hz) {
       std::vector<SteadyClock::time_point> stamps;

@@ -251,7 +251,8 @@ int WorldApp::run() {
   }
   if (dds::stopRequested() && world_.metrics().outcome == Outcome::RUNNING) {
     std::fprintf(stderr, "escort-world: stopped at tick %llu\n", static_cast<unsigned long long>(k));
-    publishClock(k + 1, true);
+    publishClock(k + 1, true);  // tell the robots, and let the sample reach them before leaving
+    clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
     return 0;
   }
   finishMission();

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# For 3 seeds, escort-sim (one process) and escort-launch (world, convoy, 8 scouts over DDS in
+# lockstep) give identical reports: every metric and the trajectory digest.
+source "$(dirname "$0")/lib.sh"
+for seed in 1 7 13; do
+  "$BIN/escort-sim" -q --seed "$seed" --report "$WORK/sim$seed.json" >/dev/null || fail "escort-sim seed $seed"
+  "$BIN/escort-launch" -q --seed "$seed" --report "$WORK/dds$seed.json" --logs "$WORK/logs$seed" >"$WORK/launch$seed.log" 2>&1 ||
+    { cat "$WORK/launch$seed.log"; fail "escort-launch seed $seed"; }
+  if ! diff "$WORK/sim$seed.json" "$WORK/dds$seed.json"; then fail "seed $seed: the reports differ"; fi
+  echo "seed $seed: identical ($(grep -o '"trajectory_digest": "[0-9a-f]*"' "$WORK/dds$seed.json"))"
+done
+echo "ok"

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# escort-launch kills scheduled scouts with SIGKILL, reports it, the team goes on without them, and
+# nothing is left behind: no process, no stale shared-memory file of this run.
+source "$(dirname "$0")/lib.sh"
+before=$(ls /dev/shm | sort)
+rc=0
+"$BIN/escort-launch" --seed 5 --scouts 6 --kill 2@150 --kill 5@300 --report "$WORK/r.json" --picture "$WORK/m.png" \
+  --logs "$WORK/logs" >"$WORK/out.log" 2>&1 || rc=$?
+cat "$WORK/out.log"
+((rc == 0)) || fail "escort-launch exited $rc"
+grep -q "killed escort-scout-2 (pid [0-9]*) at tick 15[0-9]" "$WORK/out.log" || fail "scout 2 not killed at tick 150"
+grep -q "killed escort-scout-5 (pid [0-9]*) at tick 30[0-9]" "$WORK/out.log" || fail "scout 5 not killed at tick 300"
+grep -q "escort-scout-2 lost" "$WORK/logs/escort-world.log" || fail "the world did not drop scout 2"
+grep -q '"outcome": "goal_reached"' "$WORK/r.json" || fail "mission failed"
+[[ -s $WORK/m.png ]] || fail "no picture"
+for pid in $(grep -o 'pid [0-9]*' "$WORK/out.log" | awk '{print $2}'); do
+  kill -0 "$pid" 2>/dev/null && fail "process $pid is still running"
+done
+after=$(ls /dev/shm | sort)
+new=$(comm -13 <(echo "$before") <(echo "$after") | grep -c fastrtps || true)
+((new == 0)) || fail "stale shared-memory files left: $(comm -13 <(echo "$before") <(echo "$after"))"
+echo "ok"

@@ -1,0 +1,105 @@
+// escort-ctl: operator commands to a running mission. `escort-ctl set weights.distance_transform=2`
+// publishes new planner weights on escort/params (transient local: a convoy that starts later gets
+// them too); `escort-ctl get` prints the weights in force.
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "escort/core/cli.hpp"
+#include "escort/core/error.hpp"
+#include "escort/core/mission_params.hpp"
+#include "escort/idl/convert.hpp"
+#include "escort/idl/dds.hpp"
+#include "escort/idl/escortPubSubTypes.h"
+
+namespace {
+using namespace std::chrono_literals;
+
+// The newest params sample on the domain, waiting up to `secs` for a transient-local one.
+std::optional<escort::msg::Params> current(eprosima::fastdds::dds::DataReader* r, double secs) {
+  std::optional<escort::msg::Params> out;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(secs);
+  escort::msg::Params m;
+  eprosima::fastdds::dds::SampleInfo info;
+  while (std::chrono::steady_clock::now() < until) {
+    r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+    while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data && (!out || m.revision() > out->revision())) out = m;
+    if (out) break;
+  }
+  return out;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return escort::runMain("escort-ctl", [&] {
+    CLI::App app{"escort-ctl: operator commands to a running escort mission (escort/params)."};
+    app.require_subcommand(1);
+    std::optional<int> domain;
+    app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
+    escort::ConfigOptions cfg;
+    auto* set = app.add_subcommand("set", "change planner weights mid-mission, e.g. set weights.distance_transform=2");
+    std::vector<std::string> assignments;
+    set->add_option("assignment", assignments, "weights.KEY=VALUE (distance, gradient, distance_transform, traversability)")
+        ->required();
+    escort::addConfigOptions(*set, cfg);
+    auto* get = app.add_subcommand("get", "print the planner weights in force (JSON)");
+    double wait_s = 1.5;
+    app.add_option("--wait", wait_s, "seconds to wait for the weights in force")->capture_default_str();
+    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+
+    escort::dds::installStopSignals();
+    escort::dds::Participant p(escort::dds::resolveDomain(domain), "escort-ctl");
+    auto* topic = p.topic<escort::msg::ParamsPubSubType>(escort::dds::topic::kParams);
+    auto* reader = p.reader(topic);
+    const auto now = current(reader, wait_s);
+    if (*get) {
+      if (!now) {
+        std::fprintf(stderr, "escort-ctl: no weights published on this domain yet (the convoy uses its config)\n");
+        return 1;
+      }
+      std::printf("%s\n", nlohmann::ordered_json{{"revision", now->revision()}, {"weights.distance", now->w_distance()},
+                                                 {"weights.gradient", now->w_gradient()},
+                                                 {"weights.distance_transform", now->w_distance_transform()},
+                                                 {"weights.traversability", now->w_traversability()}}
+                                .dump(2)
+                                .c_str());
+      return 0;
+    }
+    // Start from the weights in force (else the configuration), apply the assignments through the
+    // schema (so range errors name the key), publish the next revision.
+    auto config = cfg.load();
+    if (now) {
+      config.set("weights.distance", std::to_string(now->w_distance()));
+      config.set("weights.gradient", std::to_string(now->w_gradient()));
+      config.set("weights.distance_transform", std::to_string(now->w_distance_transform()));
+      config.set("weights.traversability", std::to_string(now->w_traversability()));
+    }
+    for (const auto& a : assignments) {
+      if (a.rfind("weights.", 0) != 0)
+        throw escort::UsageError("escort-ctl set " + a + ": only weights.* can change mid-mission");
+      const auto eq = a.find('=');
+      if (eq == std::string::npos) throw escort::UsageError("escort-ctl set " + a + ": expected weights.KEY=VALUE");
+      config.set(a.substr(0, eq), a.substr(eq + 1), "escort-ctl set");
+    }
+    const auto w = escort::missionParams(config).belief.weights;
+    auto m = escort::dds::toMsg(now ? now->revision() + 1 : 1, w);
+    auto* writer = p.writer(topic);
+    for (int i = 0; i < 40; ++i) {  // wait (bounded) for the convoy's reader, so that it gets it live
+      eprosima::fastdds::dds::PublicationMatchedStatus st;
+      writer->get_publication_matched_status(st);
+      if (st.current_count > 0) break;
+      std::this_thread::sleep_for(50ms);
+    }
+    if (!writer->write(&m)) throw escort::Error("DDS: write on escort/params failed");
+    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+    std::printf("published weights revision %llu: distance %g, gradient %g, distance_transform %g, traversability %g\n",
+                static_cast<unsigned long long>(m.revision()), w.distance, w.gradient, w.distance_transform,
+                w.traversability);
+    return 0;
+  });
+}
