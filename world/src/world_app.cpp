@@ -39,8 +39,10 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   status_w_ = p.writer(p.topic<msg::StatusPubSubType>(dds::topic::kStatus));
   pose_r_ = p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_,
                      fdds::StatusMask::liveliness_changed());
-  plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
-  patch_r_ = p.reader(p.topic<msg::MapPatchPubSubType>(dds::topic::kMapPatch));
+  if (!opt_.picture_file.empty()) {  // the picture needs the plan and what was sensed
+    plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
+    patch_r_ = p.reader(p.topic<msg::MapPatchPubSubType>(dds::topic::kMapPatch));
+  }
 }
 
 WorldApp::~WorldApp() = default;
@@ -63,6 +65,7 @@ void WorldApp::drainPoses(std::uint64_t tick, std::map<int, RobotState>* got) {
 }
 
 void WorldApp::drainPatches() {
+  if (!patch_r_) return;
   msg::MapPatch m;
   fdds::SampleInfo info;
   while (patch_r_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
@@ -195,7 +198,8 @@ void WorldApp::finishMission() {
   if (!opt_.stats_file.empty() && !rtt_us_.empty()) {
     auto v = rtt_us_;
     std::sort(v.begin(), v.end());
-    std::ofstream(opt_.stats_file) << "{\"ticks\": " << v.size() << ", \"tick_rtt_p50_us\": " << v[v.size() / 2]
+    std::ofstream(opt_.stats_file) << "{\"ticks\": " << v.size() << ", \"mission_s\": " << mission_s_
+                                   << ", \"tick_rtt_p50_us\": " << v[v.size() / 2]
                                    << ", \"tick_rtt_p99_us\": " << v[std::min(v.size() - 1, v.size() * 99 / 100)]
                                    << "}\n";
   }
@@ -212,6 +216,7 @@ int WorldApp::run() {
   if (!waitForTeam()) return dds::stopRequested() ? 0 : 1;
   current_ = joining_;
   joining_.clear();
+  const auto mission_start = SteadyClock::now();
   std::uint64_t k = 0;
   for (; !dds::stopRequested(); ++k) {
     const auto t0 = SteadyClock::now();
@@ -255,6 +260,7 @@ int WorldApp::run() {
     clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
     return 0;
   }
+  mission_s_ = std::chrono::duration<double>(SteadyClock::now() - mission_start).count();
   finishMission();
   publishClock(k + 1, true);
   clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));

@@ -62,6 +62,7 @@ class WorldApp {
   std::vector<Cell> plan_;
   Grid<std::uint8_t> known_;
   std::vector<double> rtt_us_;
+  double mission_s_ = 0;  // tick 0 to the end
 };
 
 }  // namespace escort::world
