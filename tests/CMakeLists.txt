@@ -14,3 +14,9 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(bench)
+
+# Multi-host: the docker/ topology in network namespaces (needs root; skipped otherwise).
+add_test(NAME test_netns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost/test_netns.sh)
+set_tests_properties(test_netns PROPERTIES
+  ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_DOMAIN=56"
+  TIMEOUT 600 LABELS multihost RUN_SERIAL TRUE SKIP_RETURN_CODE 77)

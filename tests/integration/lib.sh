@@ -23,6 +23,8 @@ cleanup() {
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
     kill -KILL "$pid" 2>/dev/null || true
   done
+  # A test may define extra_cleanup (after its processes are gone; its status is ignored).
+  if [[ $(type -t extra_cleanup) == function ]]; then extra_cleanup || true; fi
   if ((rc != 0)); then
     for f in "$WORK"/*.log; do [[ -f $f ]] && { echo "---- $f"; tail -n 40 "$f"; }; done
   fi
