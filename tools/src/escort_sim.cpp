@@ -24,11 +24,13 @@ int main(int argc, char** argv) {
     std::optional<int> scouts;
     std::string map_file, report_file, picture_file;
     bool quiet = false;
+    long picture_at = -1;
     app.add_option("--seed", seed, "mission seed (mission.seed): map, intruders")->check(CLI::Range(0LL, 4294967295LL));
     app.add_option("--scouts", scouts, "number of scouts (mission.scouts)")->check(CLI::Range(0, 64));
     app.add_option("--map", map_file, "8-bit terrain PNG instead of a generated map");
     app.add_option("--report", report_file, "write the JSON report here");
     app.add_option("--picture", picture_file, "write a picture of the finished mission (PNG)");
+    app.add_option("--picture-at", picture_at, "take the picture at this tick instead of at the end");
     app.add_flag("-q,--quiet", quiet, "no progress lines");
     if (auto code = escort::parseArgs(app, argc, argv)) return *code;
 
@@ -42,6 +44,8 @@ int main(int argc, char** argv) {
     const bool tty = isatty(STDERR_FILENO);
     const auto t0 = std::chrono::steady_clock::now();
     const auto& m = mission.run([&](const escort::TickInfo& t) {
+      if (t.tick == picture_at && !picture_file.empty())
+        escort::savePicturePng(escort::renderMission(escort::pictureOf(mission)), picture_file, 1);
       if (quiet || (t.tick % (tty ? 10 : 200) != 0)) return;
       std::fprintf(stderr, "%stick %5ld  to goal %7.1f cells  convoy contacts %3ld  scout contacts %4ld  scouts %2d  plan %s%s",
                    tty ? "\r" : "", t.tick, t.distance_to_goal, t.convoy_contacts, t.scout_contacts, t.scouts_alive,
@@ -55,7 +59,8 @@ int main(int argc, char** argv) {
       if (!out) throw escort::UsageError("cannot write report " + report_file);
       out << report << "\n";
     }
-    if (!picture_file.empty()) escort::savePicturePng(escort::renderMission(escort::pictureOf(mission)), picture_file, 1);
+    if (!picture_file.empty() && (picture_at < 0 || picture_at >= m.ticks))
+      escort::savePicturePng(escort::renderMission(escort::pictureOf(mission)), picture_file, 1);
     std::printf("outcome %s after %ld ticks (%.2f s): path %.1f cells, %ld street deviations, convoy exposure %ld "
                 "(%ld contacts), scout exposure %ld (%ld contacts), formation radial error %.2f cells\n",
                 escort::toString(m.outcome), m.ticks, wall, m.convoy_path_length, m.street_deviations,
