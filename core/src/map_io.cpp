@@ -31,8 +31,8 @@ TerrainMap loadMapPng(const std::string& path) {
   return map;
 }
 
-void saveMapPng(const TerrainMap& map, const std::string& path) {
-  const cv::Mat img(map.height(), map.width(), CV_8UC1, const_cast<std::uint8_t*>(map.cells.data()));
+namespace {
+void writePng(const cv::Mat& img, const std::string& path) {
   bool ok = false;
   try {
     ok = cv::imwrite(path, img);
@@ -40,6 +40,11 @@ void saveMapPng(const TerrainMap& map, const std::string& path) {
     throw MapError(path + ": cannot write PNG: " + e.what());
   }
   if (!ok) throw MapError(path + ": cannot write PNG");
+}
+}  // namespace
+
+void saveMapPng(const TerrainMap& map, const std::string& path) {
+  writePng(cv::Mat(map.height(), map.width(), CV_8UC1, const_cast<std::uint8_t*>(map.cells.data())), path);
 }
 
 Grid<std::uint32_t> renderMap(const TerrainMap& map) {
@@ -79,13 +84,7 @@ void savePicturePng(const Grid<std::uint32_t>& rgb, const std::string& path, int
       img.at<cv::Vec3b>(y, x) = cv::Vec3b(c & 0xFF, (c >> 8) & 0xFF, (c >> 16) & 0xFF);  // BGR
     }
   if (scale > 1) cv::resize(img, img, cv::Size(), scale, scale, cv::INTER_NEAREST);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, img);
-  } catch (const cv::Exception& e) {
-    throw MapError(path + ": cannot write PNG: " + e.what());
-  }
-  if (!ok) throw MapError(path + ": cannot write PNG");
+  writePng(img, path);
 }
 
 }  // namespace escort

@@ -11,21 +11,6 @@ namespace {
 
 constexpr double kTwoPi = 2 * M_PI;
 
-// Cells of the Bresenham segment from a to b, a excluded.
-template <typename F>
-bool forSegment(Cell a, Cell b, F&& f) {
-  const int dx = std::abs(b.x - a.x), sx = a.x < b.x ? 1 : -1;
-  const int dy = -std::abs(b.y - a.y), sy = a.y < b.y ? 1 : -1;
-  int err = dx + dy, x = a.x, y = a.y;
-  while (x != b.x || y != b.y) {
-    const int e2 = 2 * err;
-    if (e2 >= dy) err += dy, x += sx;
-    if (e2 <= dx) err += dx, y += sy;
-    if (!f(Cell{x, y})) return false;
-  }
-  return true;
-}
-
 // Every cell the continuous segment (ax, ay) -> (bx, by) passes, sampled every 0.1 cell.
 template <typename F>
 bool forSwept(double ax, double ay, double bx, double by, F&& f) {

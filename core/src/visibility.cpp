@@ -6,28 +6,10 @@
 #include "escort/core/terrain.hpp"
 
 namespace escort {
-namespace {
-
-// Walks the Bresenham line from a to b, calling visit(x, y) on every cell after a, until visit
-// returns false or b is reached.
-template <typename Visit>
-void bresenham(Cell a, Cell b, Visit&& visit) {
-  const int dx = std::abs(b.x - a.x), sx = a.x < b.x ? 1 : -1;
-  const int dy = -std::abs(b.y - a.y), sy = a.y < b.y ? 1 : -1;
-  int err = dx + dy, x = a.x, y = a.y;
-  while (x != b.x || y != b.y) {
-    const int e2 = 2 * err;
-    if (e2 >= dy) err += dy, x += sx;
-    if (e2 <= dx) err += dx, y += sy;
-    if (!visit(x, y)) return;
-  }
-}
-
-}  // namespace
 
 bool lineOfSight(const Grid<std::uint8_t>& cells, Cell from, Cell to) {
   bool clear = true;
-  bresenham(from, to, [&](int x, int y) {
+  walkLine(from, to, [&](int x, int y) {
     if (x == to.x && y == to.y) return false;
     if (isObstacle(cells(x, y))) clear = false;
     return clear;
@@ -49,7 +31,7 @@ void FootprintSensor::buildRays(double radius) {
   const int R = static_cast<int>(std::ceil(radius));
   auto insert = [&](int tx, int ty) {
     int node = 0;
-    bresenham(Cell{0, 0}, Cell{tx, ty}, [&](int x, int y) {
+    walkLine(Cell{0, 0}, Cell{tx, ty}, [&](int x, int y) {
       if (static_cast<double>(x) * x + static_cast<double>(y) * y > r2) return false;
       int next = -1;
       for (int c : trie[node].children)

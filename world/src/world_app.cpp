@@ -54,6 +54,7 @@ void WorldApp::drainPoses(std::uint64_t tick, std::map<int, RobotState>* got) {
     if (!info.valid_data) continue;
     watch_.bind(info.publication_handle, m.robot_id());
     const int id = m.robot_id();
+    if (id == kConvoyId) convoy_suspect_.reset();  // alive after all
     if (m.tick() == msg::HELLO_TICK) {
       if (!current_.count(id)) joining_[id] = dds::fromMsg(m);
     } else if (got && m.tick() == tick && current_.count(id)) {
@@ -82,6 +83,13 @@ void WorldApp::drainPatches() {
 
 void WorldApp::dropDead() {
   for (int id : watch_.takeDead()) {
+    if (id == kConvoyId) {  // the mission hangs on the convoy: give it a grace period to show life
+      if (!convoy_suspect_) {
+        convoy_suspect_ = SteadyClock::now();
+        if (!opt_.quiet) std::fprintf(stderr, "escort-world: the convoy's liveliness was lost; waiting 5 s for it\n");
+      }
+      continue;
+    }
     joining_.erase(id);
     if (current_.erase(id) && !opt_.quiet)
       std::fprintf(stderr, "escort-world: %s lost (liveliness / participant gone); dropped from the roster\n",
@@ -159,7 +167,10 @@ bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) 
   while (!dds::stopRequested()) {
     drainPoses(tick, &got);
     dropDead();
-    if (!current_.count(kConvoyId)) return false;
+    if (convoy_suspect_ && SteadyClock::now() - *convoy_suspect_ > std::chrono::seconds(5)) {
+      std::fprintf(stderr, "escort-world: the convoy is gone\n");
+      return false;
+    }
     if (opt_.rate_hz) {
       if (SteadyClock::now() >= period_end) return true;
       std::this_thread::sleep_for(1ms);

@@ -3,6 +3,7 @@
 /// @brief escort-world: the world authority as a DDS process (the Fast DDS examples' XxxApp shape).
 /// It owns the true terrain (published as transient-local tiles), the intruders and the clock, and
 /// scores the mission with the same core World the in-process MissionRunner uses.
+#include <chrono>
 #include <map>
 #include <memory>
 #include <optional>
@@ -63,6 +64,7 @@ class WorldApp {
   Grid<std::uint8_t> known_;
   std::vector<double> rtt_us_;
   double mission_s_ = 0;  // tick 0 to the end
+  std::optional<std::chrono::steady_clock::time_point> convoy_suspect_;  // liveliness lost at
 };
 
 }  // namespace escort::world

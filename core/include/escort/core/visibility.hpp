@@ -6,11 +6,28 @@
 /// Both use Bresenham's digital line. An obstacle cell occludes what lies behind it but is itself
 /// seen (a robot sees the wall, not what the wall hides). Cells outside the map are not seen.
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include "escort/core/grid.hpp"
 
 namespace escort {
+
+/// @brief Walks Bresenham's line from @p a to @p b, calling visit(x, y) on every cell after @p a,
+/// until visit returns false (then returns false) or @p b is reached (returns true).
+template <typename Visit>
+bool walkLine(Cell a, Cell b, Visit&& visit) {
+  const int dx = std::abs(b.x - a.x), sx = a.x < b.x ? 1 : -1;
+  const int dy = -std::abs(b.y - a.y), sy = a.y < b.y ? 1 : -1;
+  int err = dx + dy, x = a.x, y = a.y;
+  while (x != b.x || y != b.y) {
+    const int e2 = 2 * err;
+    if (e2 >= dy) err += dy, x += sx;
+    if (e2 <= dx) err += dx, y += sy;
+    if (!visit(x, y)) return false;
+  }
+  return true;
+}
 
 /// @brief True when no obstacle cell lies strictly between @p from and @p to on the Bresenham
 /// line from @p from to @p to. Both cells must be inside the map.
