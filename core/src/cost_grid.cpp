@@ -18,8 +18,10 @@ void CostGrid::cacheCell(std::size_t i) {
   const std::uint8_t f = flags_.at(i);
   const double a = weights_.distance + ((f & kOffStreet) ? weights_.traversability : 0.0) +
                    weights_.distance_transform * (danger_.at(i) / 255.0);
-  cell_straight_[i] = static_cast<std::int32_t>(std::min<Cost>(std::llround(1000.0 * (1.0 * a)), INT32_MAX / 4));
-  cell_diag_[i] = static_cast<std::int32_t>(std::min<Cost>(std::llround(1000.0 * (1.4142135623730951 * a)), INT32_MAX / 4));
+  // a >= 0, so adding 0.5 and truncating is llround (half away from zero), without the libm call.
+  auto round = [](double x) { return std::min<Cost>(static_cast<Cost>(x + 0.5), INT32_MAX / 4); };
+  cell_straight_[i] = static_cast<std::int32_t>(round(1000.0 * (1.0 * a)));
+  cell_diag_[i] = static_cast<std::int32_t>(round(1000.0 * (1.4142135623730951 * a)));
 }
 
 bool CostGrid::set(std::size_t i, const CellCost& c) {

@@ -124,8 +124,11 @@ bool ScoutBrain::planInWindow(double gx, double gy, double reach, int margin) {
           if (d < best) best = d, g = {x, y};
         }
   }
-  std::vector<float> dist(static_cast<std::size_t>(W) * H, 1e30f);
-  std::vector<int> parent(static_cast<std::size_t>(W) * H, -1);
+  // Reused between calls: a fresh window of this size each tick would cost page faults.
+  auto& dist = ao_dist_;
+  auto& parent = ao_parent_;
+  dist.assign(static_cast<std::size_t>(W) * H, 1e30f);
+  parent.assign(static_cast<std::size_t>(W) * H, -1);
   auto idx = [&](int x, int y) { return (y - y0) * W + (x - x0); };
   auto h = [&](int x, int y) {
     const float dx = std::abs(x - g.x), dy = std::abs(y - g.y);

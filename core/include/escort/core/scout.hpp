@@ -97,6 +97,8 @@ class ScoutBrain {
   int ao_clear_ticks_ = 0;
   double ao_entry_dist_ = 0;
   std::vector<Cell> ao_path_;
+  std::vector<float> ao_dist_;  // A* buffers, reused
+  std::vector<int> ao_parent_;
   int ao_replan_in_ = 0;
   int stuck_ticks_ = 0;
   std::optional<double> prev_d_, prev_theta_;
