@@ -11,7 +11,7 @@ function(escort_add_process_test name domain)
   endif()
 endfunction()
 
-escort_add_process_test(test_pose_smoke 40)
+escort_add_process_test(test_pose_smoke 40 RUN_SERIAL TRUE)
 escort_add_process_test(test_cli_errors 42)
 escort_add_process_test(test_equivalence 44 RUN_SERIAL TRUE)
 escort_add_process_test(test_late_join_restart 46 RUN_SERIAL TRUE)

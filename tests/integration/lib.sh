@@ -23,8 +23,8 @@ cleanup() {
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
     kill -KILL "$pid" 2>/dev/null || true
   done
-  # SIGKILLed participants leave shared-memory segments: remove the zombie ones (only those).
-  command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1 || true
+  # SIGKILLed participants leave shared-memory files: remove those that no process holds.
+  "$BIN/escort-launch" --clean-shm -q >/dev/null 2>&1 || true
   # A test may define extra_cleanup (after its processes are gone; its status is ignored).
   if [[ $(type -t extra_cleanup) == function ]]; then extra_cleanup || true; fi
   if ((rc != 0)); then

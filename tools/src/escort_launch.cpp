@@ -158,7 +158,15 @@ int main(int argc, char** argv) {
     app.add_option("--stats", stats_file, "write tick round-trip statistics (JSON) here");
     app.add_option("--rss", rss_file, "write each process's peak resident memory (JSON) here");
     app.add_flag("-q,--quiet", quiet, "no progress lines");
+    bool clean_only = false;
+    app.add_flag("--clean-shm", clean_only,
+                 "only remove the Fast DDS shared-memory files in /dev/shm that no process holds, and exit");
     if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+    if (clean_only) {
+      const int removed = removeStaleShm({});
+      if (!quiet) std::printf("removed %d stale shared-memory files\n", removed);
+      return 0;
+    }
 
     const auto config = cfg.load();  // validates --config and --set before anything starts
     if (scouts < 0) scouts = static_cast<int>(config.getInt("mission.scouts"));
