@@ -10,7 +10,7 @@ expect() {  # expect CODE PATTERN CMD...
   grep -q -- "$pattern" "$WORK/out" || fail "'$*' did not print '$pattern': $(cat "$WORK/out")"
 }
 
-for prog in escort-map escort-spy; do
+for prog in escort-map escort-spy escort-sim escort-world escort-convoy escort-scout escort-launch escort-ctl; do
   expect 0 "Usage" "$BIN/$prog" --help
   expect 2 "" "$BIN/$prog" --no-such-flag
 done
@@ -21,6 +21,18 @@ expect 2 "cannot open configuration file" "$BIN/escort-map" generate --config "$
 expect 2 "unknown topic" "$BIN/escort-spy" echo nothing
 expect 2 "out of range" "$BIN/escort-spy" --domain 999 echo pose
 ESCORT_DOMAIN=abc expect 2 "ESCORT_DOMAIN" "$BIN/escort-spy" echo pose
+expect 2 "--id is required" "$BIN/escort-scout"
+expect 2 "scout.v_scout" "$BIN/escort-scout" --id 1 --set scout.v_scout=99
+expect 2 "unknown configuration key" "$BIN/escort-world" --set nope=1
+expect 2 "no such map file" "$BIN/escort-world" --map "$WORK/none.png"
+expect 2 "expected ID@TICK" "$BIN/escort-launch" --kill 3 --scouts 4
+expect 2 "expected ID@TICK" "$BIN/escort-launch" --kill 9@10 --scouts 4
+expect 2 "no such map file" "$BIN/escort-sim" --map "$WORK/none.png"
+expect 2 "only weights" "$BIN/escort-ctl" --wait 0.1 set convoy.v_convoy=2
+# escort-sim end to end on a small mission: a report with the outcome.
+rc=0; "$BIN/escort-sim" -q --set mission.max_ticks=30 --report "$WORK/r.json" >/dev/null || rc=$?
+((rc == 1)) || fail "a timed-out mission must exit 1, got $rc"
+grep -q '"outcome": "timeout"' "$WORK/r.json" || fail "no timeout outcome in the report"
 
 # The map tool end to end: generate, info, render; same seed, same bytes.
 "$BIN/escort-map" generate --seed 5 -o "$WORK/a.png" >/dev/null
