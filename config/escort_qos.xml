@@ -8,6 +8,8 @@
        that does not suffer Fast DDS bug #4373 (AUTOMATIC / MANUAL_BY_PARTICIPANT can hide one dead
        writer while others of the same kind live). Depth 1, transient local: a world that starts
        late still receives each robot's hello; in lockstep one pose per tick is in flight.
+     - writers: a heartbeat every 50 ms (Fast DDS: 3 s), so that a sample lost on a lossy link is
+       repaired within about 50 ms instead of stalling a lockstep tick for seconds.
      - keyed topics: unlimited instances (Fast DDS allows 10 by default; a map has more tiles and a
        team more robots).
      - patches and sightings: reliable keep-all, so the convoy's belief never misses a cell.
@@ -50,6 +52,7 @@
 
     <!-- escort/clock: reliable, volatile; keep a few ticks in case a reader lags. -->
     <data_writer profile_name="escort/clock">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_writer>
@@ -59,6 +62,7 @@
     </data_reader>
 
     <data_writer profile_name="escort/terrain">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
@@ -68,6 +72,7 @@
     </data_reader>
 
     <data_writer profile_name="escort/intruders">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_writer>
@@ -77,6 +82,7 @@
     </data_reader>
 
     <data_writer profile_name="escort/pose">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -96,6 +102,7 @@
     </data_reader>
 
     <data_writer profile_name="escort/map_patch">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_writer>
@@ -105,6 +112,7 @@
     </data_reader>
 
     <data_writer profile_name="escort/sightings">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_writer>
@@ -114,6 +122,7 @@
     </data_reader>
 
     <data_writer profile_name="escort/plan">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
@@ -123,6 +132,7 @@
     </data_reader>
 
     <data_writer profile_name="escort/params">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
@@ -132,6 +142,7 @@
     </data_reader>
 
     <data_writer profile_name="escort/status">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>

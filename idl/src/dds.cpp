@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 
 #include <atomic>
 #include <csignal>
@@ -61,12 +62,29 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
     : domain_(domain) {
   loadProfiles();
   auto* factory = DomainParticipantFactory::get_instance();
-  const char* transport = std::getenv("ESCORT_TRANSPORT");
-  const std::string profile =
-      (transport && std::string(transport) == "udp") ? "escort_participant_udp" : "escort_participant";
+  const std::string transport = std::getenv("ESCORT_TRANSPORT") ? std::getenv("ESCORT_TRANSPORT") : "";
+  const bool lossy = transport.rfind("lossy:", 0) == 0;
+  const std::string profile = (transport == "udp" || lossy) ? "escort_participant_udp" : "escort_participant";
   DomainParticipantQos qos;
   check(factory->get_participant_qos_from_profile(profile, qos), "reading participant profile " + profile);
   qos.name(name);
+  if (lossy) {
+    // A lossy link for tests: Fast DDS's test UDP transport drops this percentage of the user data
+    // (DATA, DATA_FRAG, HEARTBEAT, ACKNACK, GAP) it sends; discovery is spared.
+    char* end = nullptr;
+    const long pct = std::strtol(transport.c_str() + 6, &end, 10);
+    if (*end != '\0' || pct < 0 || pct > 90) throw UsageError("ESCORT_TRANSPORT=" + transport + ": expected lossy:P with P in [0, 90]");
+    auto t = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+    const auto p = static_cast<std::uint8_t>(pct);
+    t->dropDataMessagesPercentage = p;
+    t->dropDataFragMessagesPercentage = p;
+    t->dropHeartbeatMessagesPercentage = p;
+    t->dropAckNackMessagesPercentage = p;
+    t->dropGapMessagesPercentage = p;
+    qos.transport().user_transports.clear();
+    qos.transport().user_transports.push_back(t);
+    qos.transport().use_builtin_transports = false;
+  }
   participant_ = factory->create_participant(domain, qos, listener,
                                              listener ? StatusMask::all() : StatusMask::none());
   if (!participant_) throw Error("DDS: cannot create participant '" + name + "' on domain " + std::to_string(domain));

@@ -49,7 +49,8 @@ void check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
 ///
 /// Loads the QoS profiles once per process. The participant profile is "escort_participant", or
 /// "escort_participant_udp" when $ESCORT_TRANSPORT is "udp" (no shared memory: separate hosts,
-/// network namespaces, containers).
+/// network namespaces, containers). $ESCORT_TRANSPORT=lossy:P (tests) sends over Fast DDS's test
+/// UDP transport, which drops P % of the user-data messages.
 class Participant {
  public:
   /// @brief Joins @p domain as @p name. @throws escort::Error when any entity cannot be created.
