@@ -1,11 +1,10 @@
 #include "escort/core/belief_map.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <array>
 #include <climits>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "escort/core/error.hpp"
 #include "escort/core/terrain.hpp"
@@ -167,8 +166,10 @@ void BeliefMap::recomputeDanger(int x0, int y0, int x1, int y1) {
         if (direct) {
           int best = INT32_MAX;
           for (const auto& c : sources) best = std::min(best, (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y));
-          if (best >= R2) dt = params_.danger_radius;
-          else dt = static_cast<double>(std::sqrt(static_cast<float>(best)));
+          if (best >= R2)
+            dt = params_.danger_radius;
+          else
+            dt = static_cast<double>(std::sqrt(static_cast<float>(best)));
         } else {
           dt = dist.at<float>(y - wy0, x - wx0);
         }

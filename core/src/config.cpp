@@ -5,17 +5,15 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "escort/core/error.hpp"
 
 namespace escort {
 namespace {
 
-ConfigKey num(std::string key, ConfigType t, std::string def, double lo, double hi, std::string unit,
-              std::string doc) {
+ConfigKey num(std::string key, ConfigType t, std::string def, double lo, double hi, std::string unit, std::string doc) {
   return ConfigKey{std::move(key), t, std::move(def), lo, hi, {}, std::move(unit), std::move(doc)};
 }
 ConfigKey choice(std::string key, std::string def, std::vector<std::string> choices, std::string doc) {
@@ -34,7 +32,8 @@ std::vector<ConfigKey> makeSchema() {
       num("map.tree_density", D, "0.0015", 0, 0.05, "1/cell", "tree clusters per cell"),
       // The mission.
       num("mission.seed", I, "1", 0, 4294967295.0, "", "seed of the map, the intruders and the tie-breaks"),
-      num("mission.max_ticks", I, "4000", 1, 1000000, "ticks", "the mission ends with outcome timeout after this many ticks"),
+      num("mission.max_ticks", I, "4000", 1, 1000000, "ticks",
+          "the mission ends with outcome timeout after this many ticks"),
       num("mission.scouts", I, "8", 0, 64, "robots", "number of scouts"),
       num("mission.goal_tolerance", D, "1.5", 0.5, 50, "cells", "the convoy has arrived when this close to the goal"),
       // The convoy (paper III.D).
@@ -44,16 +43,20 @@ std::vector<ConfigKey> makeSchema() {
       // The scouts (paper III.C, IV.B).
       num("scout.v_scout", D, "3", 0.05, 20, "cells/tick", "maximum scout speed v_scout"),
       num("scout.r_scout", D, "30", 1, 200, "cells", "scout terrain sensor range r_scout"),
-      num("scout.r_scout_detect", D, "90", 1, 600, "cells", "scout intruder detection range r_scout_detect (paper: 3 r_scout)"),
+      num("scout.r_scout_detect", D, "90", 1, 600, "cells",
+          "scout intruder detection range r_scout_detect (paper: 3 r_scout)"),
       num("scout.omega_max", D, "0.6", 0.01, 3.14159, "radians/tick", "scout turn-rate limit"),
-      num("scout.mc_enter", D, "1.6", 1.05, 10, "x d_safety", "switch to move-to-convoy beyond this many d_safety from the convoy"),
-      num("scout.mc_leave", D, "1.25", 1, 10, "x d_safety", "back to circular formation once closer than this (hysteresis, < mc_enter)"),
+      num("scout.mc_enter", D, "1.6", 1.05, 10, "x d_safety",
+          "switch to move-to-convoy beyond this many d_safety from the convoy"),
+      num("scout.mc_leave", D, "1.25", 1, 10, "x d_safety",
+          "back to circular formation once closer than this (hysteresis, < mc_enter)"),
       num("scout.ao_lookahead", D, "4", 1, 50, "cells", "an obstacle this close ahead starts obstacle avoidance"),
       // The intruders (paper III.B, IV.A).
       num("intruders.count", I, "15", 0, 1000, "intruders", "number of intruders"),
       num("intruders.r_I", D, "15", 1, 200, "cells", "intruder detection range r_I"),
       num("intruders.v_I", D, "0.5", 0, 10, "cells/tick", "maximum intruder speed v_I"),
-      num("intruders.wander_turn", D, "0.3", 0, 3.14159, "radians/tick", "largest heading change per tick while wandering"),
+      num("intruders.wander_turn", D, "0.3", 0, 3.14159, "radians/tick",
+          "largest heading change per tick while wandering"),
       // Planner weights (paper IV.C); changeable mid-mission on escort/params.
       num("weights.distance", D, "1", 0, 1000, "", "weight of distance travelled"),
       num("weights.gradient", D, "0", 0, 1000, "", "weight of terrain gradient"),
@@ -62,18 +65,27 @@ std::vector<ConfigKey> makeSchema() {
       // The planner's belief (paper V: optimistic unknown terrain).
       choice("planner.unknown", "optimistic", {"optimistic", "pessimistic"},
              "unknown cells: optimistic = flat intruder-free street; pessimistic = off-street next to an intruder"),
-      num("planner.danger_radius", D, "30", 1, 500, "cells", "radius of influence of a known intruder on the danger layer"),
-      num("planner.danger_hysteresis", I, "2", 1, 100, "cells", "an intruder is redrawn on the danger layer once it moved this far"),
-      num("planner.intruder_memory", I, "60", 1, 1000000, "ticks", "a sighted intruder is forgotten this long after it was last seen"),
+      num("planner.danger_radius", D, "30", 1, 500, "cells",
+          "radius of influence of a known intruder on the danger layer"),
+      num("planner.danger_hysteresis", I, "2", 1, 100, "cells",
+          "an intruder is redrawn on the danger layer once it moved this far"),
+      num("planner.intruder_memory", I, "60", 1, 1000000, "ticks",
+          "a sighted intruder is forgotten this long after it was last seen"),
   };
 }
 
 std::string allowed(const ConfigKey& k) {
   std::ostringstream os;
   switch (k.type) {
-    case ConfigType::INT: os << "an integer in [" << static_cast<long long>(k.min) << ", " << static_cast<long long>(k.max) << "]"; break;
-    case ConfigType::DOUBLE: os << "a number in [" << k.min << ", " << k.max << "]"; break;
-    case ConfigType::BOOL: os << "true or false"; break;
+    case ConfigType::INT:
+      os << "an integer in [" << static_cast<long long>(k.min) << ", " << static_cast<long long>(k.max) << "]";
+      break;
+    case ConfigType::DOUBLE:
+      os << "a number in [" << k.min << ", " << k.max << "]";
+      break;
+    case ConfigType::BOOL:
+      os << "true or false";
+      break;
     case ConfigType::CHOICE:
       os << "one of";
       for (const auto& c : k.choices) os << ' ' << c;
@@ -103,7 +115,8 @@ Config::Value parseValue(const ConfigKey& k, const std::string& text, const std:
     case ConfigType::DOUBLE: {
       double v = 0;
       auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v) || v < k.min || v > k.max) return fail();
+      if (ec != std::errc() || p != text.data() + text.size() || !std::isfinite(v) || v < k.min || v > k.max)
+        return fail();
       return v;
     }
     case ConfigType::BOOL:
@@ -169,8 +182,7 @@ void Config::mergeFile(const std::string& path) {
 
 void Config::set(const std::string& assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ConfigError("--set " + assignment + ": expected key=value");
+  if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + assignment + ": expected key=value");
   set(assignment.substr(0, eq), assignment.substr(eq + 1));
 }
 

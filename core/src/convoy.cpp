@@ -1,7 +1,7 @@
 #include "escort/core/convoy.hpp"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace escort {
@@ -44,7 +44,8 @@ std::vector<Cell> ConvoyBrain::escapeRoute(Cell from) const {
       if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
       const int v = ny * w + nx;
       if (parent[v] != -2) continue;
-      if (belief_.known(static_cast<std::size_t>(v)) && isObstacle(belief_.terrain(static_cast<std::size_t>(v)))) continue;
+      if (belief_.known(static_cast<std::size_t>(v)) && isObstacle(belief_.terrain(static_cast<std::size_t>(v))))
+        continue;
       parent[v] = u;
       queue.push_back(v);
     }
@@ -102,8 +103,10 @@ ConvoyOutputs ConvoyBrain::step(const ConvoyInputs& in) {
   // An obstacle seen late can leave the convoy inside its own inflation margin (START_BLOCKED):
   // then it backs out to the nearest cell clear of the margin, and plans again from there.
   std::vector<Cell> route;
-  if (!arrived_ && out.plan.status == PlanStatus::OK) route = out.plan.path;
-  else if (!arrived_ && out.plan.status == PlanStatus::START_BLOCKED) route = escapeRoute(here);
+  if (!arrived_ && out.plan.status == PlanStatus::OK)
+    route = out.plan.path;
+  else if (!arrived_ && out.plan.status == PlanStatus::START_BLOCKED)
+    route = escapeRoute(here);
   if (route.size() > 1) {
     behaviour = Behaviour::FOLLOW_PLAN;
     double budget = p_.v_convoy;

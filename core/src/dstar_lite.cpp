@@ -38,7 +38,8 @@ void DStarLite::push(std::uint32_t u, Key k) {
   if (!open_[u]) open_[u] = 1, ++open_count_;
   heap_.push_back({k, u, ++stamp_[u]});
   std::push_heap(heap_.begin(), heap_.end(), Later{});
-  if (heap_.size() > open_count_ + std::max<std::size_t>(open_count_ / 2, 4096)) {  // a third stale: compact (amortised O(1))
+  if (heap_.size() >
+      open_count_ + std::max<std::size_t>(open_count_ / 2, 4096)) {  // a third stale: compact (amortised O(1))
     std::erase_if(heap_, [&](const Entry& e) { return !open_[e.cell] || e.stamp != stamp_[e.cell]; });
     std::make_heap(heap_.begin(), heap_.end(), Later{});
     if (heap_.capacity() > 2 * heap_.size() + 8192) heap_.shrink_to_fit();
@@ -59,8 +60,10 @@ bool DStarLite::topEntry(Entry& e) {
 }
 
 void DStarLite::updateVertex(std::uint32_t u) {
-  if (g_[u] != rhs_[u]) push(u, calculateKey(u));  // insert or update (the old entry goes stale)
-  else if (open_[u]) remove(u);
+  if (g_[u] != rhs_[u])
+    push(u, calculateKey(u));  // insert or update (the old entry goes stale)
+  else if (open_[u])
+    remove(u);
 }
 
 Cost DStarLite::bestSuccessor(std::uint32_t u) const {

@@ -60,7 +60,8 @@ const IntruderState& IntruderBrain::step(const Grid<std::uint8_t>& terrain, cons
     state_.target = seen.front();
   }
   if (state_.pursuing) {
-    const auto it = std::find_if(robots.begin(), robots.end(), [&](const RobotState& r) { return r.id == state_.target; });
+    const auto it =
+        std::find_if(robots.begin(), robots.end(), [&](const RobotState& r) { return r.id == state_.target; });
     const double dx = it->pose.x - state_.x, dy = it->pose.y - state_.y;
     const double d = std::hypot(dx, dy);
     moveAlong(terrain, std::atan2(dy, dx), std::min(v_I_, d));

@@ -1,10 +1,9 @@
 #include "escort/core/intruder_layer.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 
 namespace escort {
 

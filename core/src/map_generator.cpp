@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
-
-#include <opencv2/imgproc.hpp>
 
 #include "escort/core/error.hpp"
 #include "escort/core/rng.hpp"
@@ -26,14 +25,22 @@ struct Perlin {
   static double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
   static double grad(int h, double x, double y) {
     switch (h & 7) {
-      case 0: return x + y;
-      case 1: return -x + y;
-      case 2: return x - y;
-      case 3: return -x - y;
-      case 4: return x;
-      case 5: return -x;
-      case 6: return y;
-      default: return -y;
+      case 0:
+        return x + y;
+      case 1:
+        return -x + y;
+      case 2:
+        return x - y;
+      case 3:
+        return -x - y;
+      case 4:
+        return x;
+      case 5:
+        return -x;
+      case 6:
+        return y;
+      default:
+        return -y;
     }
   }
   double noise(double x, double y) const {  // about [-1, 1]
@@ -86,8 +93,8 @@ TerrainMap generateMap(const MapGeneratorParams& prm) {
   // Work in a frame where the long axis is y ("along") and the short axis x ("across"); transpose
   // at the end when the map is wider than tall. Start is at along = 0, goal at along = L - 1.
   const bool tall = prm.height >= prm.width;
-  const int A = tall ? prm.width : prm.height;   // across (short edge)
-  const int L = tall ? prm.height : prm.width;   // along (long edge)
+  const int A = tall ? prm.width : prm.height;  // across (short edge)
+  const int L = tall ? prm.height : prm.width;  // along (long edge)
   SplitMix rng{prm.seed ^ 0xE5C0A7ULL};
   Grid<std::uint8_t> street(A, L, 0), obstacle(A, L, 0);
 
@@ -139,7 +146,7 @@ TerrainMap generateMap(const MapGeneratorParams& prm) {
     cv::Mat dst(L, A, CV_8UC1, keep_out.data());
     cv::dilate(src, dst, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * margin + 1, 2 * margin + 1)));
   }
-  paint(keep_out, {0, 0, A - 1, margin});              // start and goal edges stay open
+  paint(keep_out, {0, 0, A - 1, margin});  // start and goal edges stay open
   paint(keep_out, {0, L - 1 - margin, A - 1, L - 1});
   const double target = prm.building_density * A * L;
   double covered = 0;
@@ -178,8 +185,10 @@ TerrainMap generateMap(const MapGeneratorParams& prm) {
     for (int x = 0; x < A; ++x) {
       const double h = noise.fractal(x / prm.noise_scale, y / prm.noise_scale);
       const std::uint8_t v = obstacle(x, y) ? kObstacle : (street(x, y) ? encodeStreet(h) : encodeOffStreet(h));
-      if (tall) map.cells(x, y) = v;
-      else map.cells(y, x) = v;
+      if (tall)
+        map.cells(x, y) = v;
+      else
+        map.cells(y, x) = v;
     }
   const auto ends = findEndpoints(map.cells);
   // Cannot fail: the main street reaches the middle of both short edges.

@@ -1,11 +1,10 @@
 #include "escort/core/map_io.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "escort/core/error.hpp"
 
@@ -61,9 +60,12 @@ Grid<std::uint32_t> renderMap(const TerrainMap& map) {
       auto hh = [&](int xx, int yy) { return map.cells.inside(xx, yy) ? heightOf(map.cells(xx, yy)) : h; };
       const double shade = std::clamp(1.0 + 6.0 * (hh(x - 1, y - 1) - hh(x + 1, y + 1)), 0.6, 1.25);
       std::uint32_t c;
-      if (isObstacle(v)) c = pack(70, 62, 58);
-      else if (isStreet(v)) c = pack((150 + 60 * h) * shade, (150 + 60 * h) * shade, (145 + 60 * h) * shade);
-      else c = pack((196 + 40 * h) * shade, (164 + 40 * h) * shade, (112 + 30 * h) * shade);
+      if (isObstacle(v))
+        c = pack(70, 62, 58);
+      else if (isStreet(v))
+        c = pack((150 + 60 * h) * shade, (150 + 60 * h) * shade, (145 + 60 * h) * shade);
+      else
+        c = pack((196 + 40 * h) * shade, (164 + 40 * h) * shade, (112 + 30 * h) * shade);
       rgb(x, y) = c;
     }
   auto mark = [&](Cell c, std::uint32_t colour) {

@@ -36,12 +36,18 @@ MissionParams missionParams(const Config& c) {
 
 const char* toString(Behaviour b) {
   switch (b) {
-    case Behaviour::CIRCULAR_FORMATION: return "CF";
-    case Behaviour::MOVE_TO_CONVOY: return "MC";
-    case Behaviour::AVOID_OBSTACLE: return "AO";
-    case Behaviour::FOLLOW_PLAN: return "follow_plan";
-    case Behaviour::STOPPED: return "stopped";
-    case Behaviour::NONE: break;
+    case Behaviour::CIRCULAR_FORMATION:
+      return "CF";
+    case Behaviour::MOVE_TO_CONVOY:
+      return "MC";
+    case Behaviour::AVOID_OBSTACLE:
+      return "AO";
+    case Behaviour::FOLLOW_PLAN:
+      return "follow_plan";
+    case Behaviour::STOPPED:
+      return "stopped";
+    case Behaviour::NONE:
+      break;
   }
   return "none";
 }

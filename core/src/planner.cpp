@@ -7,10 +7,14 @@ namespace escort {
 
 const char* toString(PlanStatus s) {
   switch (s) {
-    case PlanStatus::OK: return "OK";
-    case PlanStatus::START_BLOCKED: return "START_BLOCKED";
-    case PlanStatus::GOAL_BLOCKED: return "GOAL_BLOCKED";
-    case PlanStatus::NO_PATH: return "NO_PATH";
+    case PlanStatus::OK:
+      return "OK";
+    case PlanStatus::START_BLOCKED:
+      return "START_BLOCKED";
+    case PlanStatus::GOAL_BLOCKED:
+      return "GOAL_BLOCKED";
+    case PlanStatus::NO_PATH:
+      return "NO_PATH";
   }
   return "?";
 }

@@ -52,13 +52,7 @@ double formationAngle(int self_id, double cx, double cy, const std::vector<Robot
 }
 
 ScoutBrain::ScoutBrain(int id, Pose initial, const MissionParams& params, int w, int h, ScoutControllers c)
-    : id_(id),
-      pose_(initial),
-      p_(params),
-      fz_(std::move(c)),
-      sensor_(w, h),
-      memory_(w, h, 0),
-      known_(w, h, 0) {}
+    : id_(id), pose_(initial), p_(params), fz_(std::move(c)), sensor_(w, h), memory_(w, h, 0), known_(w, h, 0) {}
 
 void ScoutBrain::sense(const ScoutInputs& in, ScoutOutputs& out) {
   const auto& terrain = *in.terrain;
@@ -179,9 +173,12 @@ ScoutOutputs ScoutBrain::step(const ScoutInputs& in) {
   const double dist_c = std::hypot(pose_.x - cx, pose_.y - cy);
 
   // Behaviour switching with hysteresis (mc_enter > mc_leave).
-  if (mode_ == Behaviour::NONE) mode_ = dist_c > p_.mc_enter * ds ? Behaviour::MOVE_TO_CONVOY : Behaviour::CIRCULAR_FORMATION;
-  else if (mode_ == Behaviour::CIRCULAR_FORMATION && dist_c > p_.mc_enter * ds) mode_ = Behaviour::MOVE_TO_CONVOY;
-  else if (mode_ == Behaviour::MOVE_TO_CONVOY && dist_c < p_.mc_leave * ds) mode_ = Behaviour::CIRCULAR_FORMATION;
+  if (mode_ == Behaviour::NONE)
+    mode_ = dist_c > p_.mc_enter * ds ? Behaviour::MOVE_TO_CONVOY : Behaviour::CIRCULAR_FORMATION;
+  else if (mode_ == Behaviour::CIRCULAR_FORMATION && dist_c > p_.mc_enter * ds)
+    mode_ = Behaviour::MOVE_TO_CONVOY;
+  else if (mode_ == Behaviour::MOVE_TO_CONVOY && dist_c < p_.mc_leave * ds)
+    mode_ = Behaviour::CIRCULAR_FORMATION;
 
   // The goal Rc'.
   double goal_angle;
@@ -206,8 +203,7 @@ ScoutOutputs ScoutBrain::step(const ScoutInputs& in) {
   if (blocked) {
     ao_clear_ticks_ = 0;
     if (!ao_) ao_ = true, ao_replan_in_ = 0, ao_entry_dist_ = goal_dist;
-  } else if (ao_ && ++ao_clear_ticks_ >= 3 &&
-             (goal_dist < ao_entry_dist_ - 1.0 || !wayBlocked(gx, gy, goal_dist))) {
+  } else if (ao_ && ++ao_clear_ticks_ >= 3 && (goal_dist < ao_entry_dist_ - 1.0 || !wayBlocked(gx, gy, goal_dist))) {
     ao_ = false;
   }
   double tx = gx, ty = gy;
@@ -273,8 +269,8 @@ ScoutOutputs ScoutBrain::step(const ScoutInputs& in) {
       lateral = -dx * std::sin(ref) + dy * std::cos(ref);
     }
     const double theta = wrapAngle(pose_.heading - ref);
-    omega = (d < 0.3 && !convoy_moving) ? 0.0
-                                        : fz_.turn_cf(theta / (M_PI / 2), lateral / (2 * p_.v_scout)) * p_.omega_max;
+    omega =
+        (d < 0.3 && !convoy_moving) ? 0.0 : fz_.turn_cf(theta / (M_PI / 2), lateral / (2 * p_.v_scout)) * p_.omega_max;
   }
 
   // Unicycle step; never into an unknown or obstacle cell.

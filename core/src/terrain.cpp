@@ -1,10 +1,9 @@
 #include "escort/core/terrain.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <opencv2/imgproc.hpp>
 
 namespace escort {
 

@@ -70,8 +70,7 @@ void FootprintSensor::buildRays(double radius) {
   ray_radius_ = radius;
 }
 
-const std::vector<std::uint32_t>& FootprintSensor::sense(const Grid<std::uint8_t>& cells, Cell center,
-                                                         double radius) {
+const std::vector<std::uint32_t>& FootprintSensor::sense(const Grid<std::uint8_t>& cells, Cell center, double radius) {
   seen_.clear();
   if (++pass_ == 0) {  // wrapped: forget every old stamp
     stamp_.fill(0);

@@ -3,17 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
 #include <nlohmann/json.hpp>
 
 namespace escort {
 
 const char* toString(Outcome o) {
   switch (o) {
-    case Outcome::GOAL_REACHED: return "goal_reached";
-    case Outcome::TIMEOUT: return "timeout";
-    case Outcome::CONVOY_LOST: return "convoy_lost";
-    case Outcome::RUNNING: break;
+    case Outcome::GOAL_REACHED:
+      return "goal_reached";
+    case Outcome::TIMEOUT:
+      return "timeout";
+    case Outcome::CONVOY_LOST:
+      return "convoy_lost";
+    case Outcome::RUNNING:
+      break;
   }
   return "running";
 }
@@ -41,7 +44,8 @@ void World::score(long tick, const RobotState& convoy, const std::vector<RobotSt
   last_convoy_ = convoy.pose;
   have_last_pose_ = true;
   auto mix = [&](std::int64_t v) {
-    for (int b = 0; b < 8; ++b) m.trajectory_digest = (m.trajectory_digest ^ ((v >> (8 * b)) & 0xFF)) * 1099511628211ULL;
+    for (int b = 0; b < 8; ++b)
+      m.trajectory_digest = (m.trajectory_digest ^ ((v >> (8 * b)) & 0xFF)) * 1099511628211ULL;
   };
   mix(std::llround(convoy.pose.x * 1e6));
   mix(std::llround(convoy.pose.y * 1e6));
@@ -56,13 +60,17 @@ void World::score(long tick, const RobotState& convoy, const std::vector<RobotSt
       seen_now.insert({intr.id, id});
       exposed.insert(id);
       if (!seen_last_.count({intr.id, id})) {
-        if (id == kConvoyId) ++m.convoy_contacts;
-        else ++m.scout_contacts, ++m.scout_contacts_per_scout[id];
+        if (id == kConvoyId)
+          ++m.convoy_contacts;
+        else
+          ++m.scout_contacts, ++m.scout_contacts_per_scout[id];
       }
     }
   for (int id : exposed) {
-    if (id == kConvoyId) ++m.convoy_exposure;
-    else ++m.scout_exposure, ++m.scout_exposure_per_scout[id];
+    if (id == kConvoyId)
+      ++m.convoy_exposure;
+    else
+      ++m.scout_exposure, ++m.scout_exposure_per_scout[id];
   }
   seen_last_.swap(seen_now);
   for (const auto& s : scouts) {
@@ -85,8 +93,8 @@ void World::score(long tick, const RobotState& convoy, const std::vector<RobotSt
     const double ideal = 2 * M_PI / static_cast<double>(angles.size());
     double largest = 0;
     for (std::size_t i = 0; i < angles.size(); ++i) {
-      const double gap = angles.size() == 1 ? 2 * M_PI
-                                            : std::fmod(angles[(i + 1) % angles.size()] - angles[i] + 4 * M_PI, 2 * M_PI);
+      const double gap =
+          angles.size() == 1 ? 2 * M_PI : std::fmod(angles[(i + 1) % angles.size()] - angles[i] + 4 * M_PI, 2 * M_PI);
       largest = std::max(largest, gap);
       spacing_sum_ += std::abs(gap - ideal) / ideal;
       ++spacing_n_;
@@ -109,9 +117,12 @@ void World::stepIntruders(const RobotState& convoy, const std::vector<RobotState
 Outcome World::judge(long tick, const RobotState& convoy) {
   const bool arrived = distanceToGoal(convoy.pose) <= p_.goal_tolerance;
   stopped_ticks_ = convoy.behaviour == Behaviour::STOPPED ? stopped_ticks_ + 1 : 0;
-  if (arrived) finish(Outcome::GOAL_REACHED, tick + 1);
-  else if (stopped_ticks_ >= kConvoyLostTicks) finish(Outcome::CONVOY_LOST, tick + 1);
-  else if (tick + 1 >= p_.max_ticks) finish(Outcome::TIMEOUT, tick + 1);
+  if (arrived)
+    finish(Outcome::GOAL_REACHED, tick + 1);
+  else if (stopped_ticks_ >= kConvoyLostTicks)
+    finish(Outcome::CONVOY_LOST, tick + 1);
+  else if (tick + 1 >= p_.max_ticks)
+    finish(Outcome::TIMEOUT, tick + 1);
   return metrics_.outcome;
 }
 

@@ -139,8 +139,9 @@ std::vector<msg::TerrainTile> toTiles(const TerrainMap& map) {
 }
 
 void TerrainAssembler::add(const msg::TerrainTile& t) {
-  if (t.map_width() == 0 || t.map_height() == 0 || t.cells().size() != static_cast<std::size_t>(t.width()) * t.height() ||
-      t.x0() + t.width() > t.map_width() || t.y0() + t.height() > t.map_height() || t.tile_id() >= t.tile_count())
+  if (t.map_width() == 0 || t.map_height() == 0 ||
+      t.cells().size() != static_cast<std::size_t>(t.width()) * t.height() || t.x0() + t.width() > t.map_width() ||
+      t.y0() + t.height() > t.map_height() || t.tile_id() >= t.tile_count())
     return;  // malformed: ignore
   if (count_ != t.tile_count() || digest_ != t.map_digest() || map_.width() != static_cast<int>(t.map_width()) ||
       map_.height() != static_cast<int>(t.map_height())) {
@@ -159,7 +160,8 @@ void TerrainAssembler::add(const msg::TerrainTile& t) {
 }
 
 TerrainMap TerrainAssembler::map() const {
-  if (!complete()) throw Error("terrain incomplete: " + std::to_string(have_) + " of " + std::to_string(count_) + " tiles");
+  if (!complete())
+    throw Error("terrain incomplete: " + std::to_string(have_) + " of " + std::to_string(count_) + " tiles");
   if (digest(map_.cells) != digest_) throw Error("terrain digest mismatch: the tiles do not make the world's map");
   return map_;
 }

@@ -1,12 +1,12 @@
 #include "escort/idl/dds.hpp"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
 #include <mutex>
 
@@ -42,7 +42,8 @@ std::string qosFile() {
 }
 
 void check(ReturnCode_t rc, const std::string& what) {
-  if (rc != ReturnCode_t::RETCODE_OK) throw Error("DDS: " + what + " failed (return code " + std::to_string(rc()) + ")");
+  if (rc != ReturnCode_t::RETCODE_OK)
+    throw Error("DDS: " + what + " failed (return code " + std::to_string(rc()) + ")");
 }
 
 namespace {
@@ -52,14 +53,14 @@ std::atomic<bool> g_stop{false};
 void loadProfiles() {
   std::call_once(g_profiles_once, [] {
     const auto file = qosFile();
-    if (!std::filesystem::exists(file)) throw Error("DDS QoS profile file " + file + " not found (set ESCORT_QOS_FILE)");
+    if (!std::filesystem::exists(file))
+      throw Error("DDS QoS profile file " + file + " not found (set ESCORT_QOS_FILE)");
     check(DomainParticipantFactory::get_instance()->load_XML_profiles_file(file), "loading QoS profiles " + file);
   });
 }
 }  // namespace
 
-Participant::Participant(int domain, const std::string& name, DomainParticipantListener* listener)
-    : domain_(domain) {
+Participant::Participant(int domain, const std::string& name, DomainParticipantListener* listener) : domain_(domain) {
   loadProfiles();
   auto* factory = DomainParticipantFactory::get_instance();
   const std::string transport = std::getenv("ESCORT_TRANSPORT") ? std::getenv("ESCORT_TRANSPORT") : "";
@@ -73,7 +74,8 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
     // (DATA, DATA_FRAG, HEARTBEAT, ACKNACK, GAP) it sends; discovery is spared.
     char* end = nullptr;
     const long pct = std::strtol(transport.c_str() + 6, &end, 10);
-    if (*end != '\0' || pct < 0 || pct > 90) throw UsageError("ESCORT_TRANSPORT=" + transport + ": expected lossy:P with P in [0, 90]");
+    if (*end != '\0' || pct < 0 || pct > 90)
+      throw UsageError("ESCORT_TRANSPORT=" + transport + ": expected lossy:P with P in [0, 90]");
     auto t = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
     const auto p = static_cast<std::uint8_t>(pct);
     t->dropDataMessagesPercentage = p;
@@ -85,8 +87,7 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
     qos.transport().user_transports.push_back(t);
     qos.transport().use_builtin_transports = false;
   }
-  participant_ = factory->create_participant(domain, qos, listener,
-                                             listener ? StatusMask::all() : StatusMask::none());
+  participant_ = factory->create_participant(domain, qos, listener, listener ? StatusMask::all() : StatusMask::none());
   if (!participant_) throw Error("DDS: cannot create participant '" + name + "' on domain " + std::to_string(domain));
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);

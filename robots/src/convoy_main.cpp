@@ -1,8 +1,7 @@
 // escort-convoy: the convoy as its own process, calling core's ConvoyBrain and nothing else.
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include <chrono>
 #include <cstdio>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <map>
 #include <set>
 
@@ -38,9 +37,7 @@ class ReportInbox {
         r.have_sightings = true;
       }
   }
-  void wait(double seconds) {
-    patches_->wait_for_unread_message(eprosima::fastrtps::Duration_t(seconds));
-  }
+  void wait(double seconds) { patches_->wait_for_unread_message(eprosima::fastrtps::Duration_t(seconds)); }
   bool complete(int id, std::uint64_t tick) const {
     auto it = inbox_.find({id, tick});
     return it != inbox_.end() && it->second.have_patch && it->second.have_sightings;
@@ -51,11 +48,15 @@ class ReportInbox {
     for (auto it = inbox_.begin(); it != inbox_.end();) {
       const auto [id, t] = it->first;
       const bool wanted = everything || (t == tick && std::find(ids.begin(), ids.end(), id) != ids.end());
-      if (wanted) out.push_back({id, static_cast<long>(t), std::move(it->second.patch), std::move(it->second.sightings)});
-      if (wanted || t <= tick) it = inbox_.erase(it);
-      else ++it;
+      if (wanted)
+        out.push_back({id, static_cast<long>(t), std::move(it->second.patch), std::move(it->second.sightings)});
+      if (wanted || t <= tick)
+        it = inbox_.erase(it);
+      else
+        ++it;
     }
-    std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return std::tie(a.tick, a.scout_id) < std::tie(b.tick, b.scout_id); });
+    std::sort(out.begin(), out.end(),
+              [](const auto& a, const auto& b) { return std::tie(a.tick, a.scout_id) < std::tie(b.tick, b.scout_id); });
     return out;
   }
 
@@ -74,15 +75,17 @@ class ReportInbox {
 
 int main(int argc, char** argv) {
   return escort::runMain("escort-convoy", [&] {
-    CLI::App app{"escort-convoy: the convoy of a distributed escort mission (paper IV.C): fuses its own and the\n"
-                 "scouts' reports, repairs its D* Lite plan and follows it, over DDS."};
+    CLI::App app{
+        "escort-convoy: the convoy of a distributed escort mission (paper IV.C): fuses its own and the\n"
+        "scouts' reports, repairs its D* Lite plan and follows it, over DDS."};
     escort::ConfigOptions cfg;
     escort::addConfigOptions(app, cfg);
     std::optional<int> domain;
     double wait_s = 30, report_wait_s = 5;
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
     app.add_option("--wait", wait_s, "seconds to wait for the world")->capture_default_str();
-    app.add_option("--report-wait", report_wait_s, "seconds to wait for a scout's reports of a tick")->capture_default_str();
+    app.add_option("--report-wait", report_wait_s, "seconds to wait for a scout's reports of a tick")
+        ->capture_default_str();
     if (auto code = escort::parseArgs(app, argc, argv)) return *code;
     const auto config = cfg.load();
     const auto params = escort::missionParams(config);
@@ -136,7 +139,8 @@ int main(int argc, char** argv) {
             for (int id : reporters) all = all && inbox.complete(id, k - 1);
             if (all || escort::dds::stopRequested()) break;
             if (std::chrono::steady_clock::now() > deadline) {
-              std::fprintf(stderr, "escort-convoy: tick %llu: reports of tick %llu missing from some scouts; going on\n",
+              std::fprintf(stderr,
+                           "escort-convoy: tick %llu: reports of tick %llu missing from some scouts; going on\n",
                            static_cast<unsigned long long>(k), static_cast<unsigned long long>(k - 1));
               break;
             }

@@ -1,10 +1,9 @@
 #include "robot_link.hpp"
 
-#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include <algorithm>
 #include <cstdio>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "escort/idl/escortPubSubTypes.h"
 #include "escort/idl/watch.hpp"

@@ -9,8 +9,9 @@
 
 int main(int argc, char** argv) {
   return escort::runMain("escort-scout", [&] {
-    CLI::App app{"escort-scout: one scout of a distributed escort mission (paper IV.B): senses, keeps the\n"
-                 "formation around the convoy and reports map patches and intruder sightings over DDS."};
+    CLI::App app{
+        "escort-scout: one scout of a distributed escort mission (paper IV.B): senses, keeps the\n"
+        "formation around the convoy and reports map patches and intruder sightings over DDS."};
     escort::ConfigOptions cfg;
     escort::addConfigOptions(app, cfg);
     int id = 0;
@@ -54,8 +55,9 @@ int main(int argc, char** argv) {
         }
         if (last_tick != escort::msg::HELLO_TICK && clock->tick() <= last_tick) continue;
         if (!escort::robots::RobotLink::inRoster(*clock, id)) {
-          if (joined) std::fprintf(stderr, "%s: dropped from the roster at tick %llu; announcing again\n", me.c_str(),
-                                   static_cast<unsigned long long>(clock->tick()));
+          if (joined)
+            std::fprintf(stderr, "%s: dropped from the roster at tick %llu; announcing again\n", me.c_str(),
+                         static_cast<unsigned long long>(clock->tick()));
           joined = false;
           if (!placed && clock->tick() > 0) {  // joining a running mission: start next to the convoy
             if (auto convoy = escort::robots::RobotLink::poseIn(*clock, escort::kConvoyId)) {
@@ -70,8 +72,9 @@ int main(int argc, char** argv) {
           last_hello = std::chrono::steady_clock::now();
           continue;
         }
-        if (!joined) std::fprintf(stderr, "%s: in the roster from tick %llu\n", me.c_str(),
-                                  static_cast<unsigned long long>(clock->tick()));
+        if (!joined)
+          std::fprintf(stderr, "%s: in the roster from tick %llu\n", me.c_str(),
+                       static_cast<unsigned long long>(clock->tick()));
         joined = placed = true;
         last_tick = clock->tick();
         escort::ScoutInputs in;

@@ -12,10 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "escort/core/mission.hpp"
 
@@ -52,8 +51,10 @@ int main(int argc, char** argv) {
   bool big = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--domain" && i + 1 < argc) domain = std::stoi(argv[++i]);
-    else if (a == "--no-32") big = false;
+    if (a == "--domain" && i + 1 < argc)
+      domain = std::stoi(argv[++i]);
+    else if (a == "--no-32")
+      big = false;
     else if (a == "--help" || a == "-h") {
       std::cout << "escort-bench-dds [--domain D] [--no-32]: DDS lockstep vs one process on the default mission,\n"
                    "tick round trip, scout memory, 32 scouts; the last line is a JSON object.\n";
@@ -94,8 +95,8 @@ int main(int argc, char** argv) {
   if (big) {
     std::fprintf(stderr, "escort-bench-dds: 32 scouts over DDS ...\n");
     const auto t2 = std::chrono::steady_clock::now();
-    const int rc32 = run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain + 1), "--scouts", "32",
-                          "--report", (work / "dds32.json").string(), "--logs", (work / "logs32").string()},
+    const int rc32 = run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain + 1), "--scouts",
+                          "32", "--report", (work / "dds32.json").string(), "--logs", (work / "logs32").string()},
                          work / "launch32.log");
     wall32 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
     const auto r32 = readJson(work / "dds32.json");

@@ -6,10 +6,9 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "escort/core/mission.hpp"
 
@@ -17,7 +16,8 @@ int main(int argc, char** argv) {
   int runs = 5;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--runs" && i + 1 < argc) runs = std::max(1, std::stoi(argv[++i]));
+    if (a == "--runs" && i + 1 < argc)
+      runs = std::max(1, std::stoi(argv[++i]));
     else if (a == "--help" || a == "-h") {
       std::cout << "escort-bench-mission [--runs N]: N default missions (seeds 1..N) in one process;\n"
                    "prints the median wall time, peak RSS and a per-tick breakdown as JSON.\n";
@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
     sum.danger_s += b.danger_s, sum.planning_s += b.planning_s, sum.world_s += b.world_s;
     ticks += met.ticks;
     reached += met.outcome == escort::Outcome::GOAL_REACHED;
-    std::fprintf(stderr, "  seed %d: %s in %ld ticks, %.3f s\n", r, escort::toString(met.outcome), met.ticks, wall.back());
+    std::fprintf(stderr, "  seed %d: %s in %ld ticks, %.3f s\n", r, escort::toString(met.outcome), met.ticks,
+                 wall.back());
   }
   std::sort(wall.begin(), wall.end());
   rusage ru{};
@@ -55,9 +56,9 @@ int main(int argc, char** argv) {
   j["median_mission_s"] = wall[wall.size() / 2];
   j["peak_rss_mb"] = ru.ru_maxrss / 1024.0;
   j["ticks"] = ticks / runs;
-  j["per_tick_us"] = {{"scouts", sum.scouts_s * per_tick_us},          {"convoy_sensing", sum.sensing_s * per_tick_us},
-                      {"fusion", sum.fusion_s * per_tick_us},          {"distance_transform", sum.danger_s * per_tick_us},
-                      {"planning", sum.planning_s * per_tick_us},      {"world", sum.world_s * per_tick_us}};
+  j["per_tick_us"] = {{"scouts", sum.scouts_s * per_tick_us},     {"convoy_sensing", sum.sensing_s * per_tick_us},
+                      {"fusion", sum.fusion_s * per_tick_us},     {"distance_transform", sum.danger_s * per_tick_us},
+                      {"planning", sum.planning_s * per_tick_us}, {"world", sum.world_s * per_tick_us}};
   std::cout << j.dump() << std::endl;
   return 0;
 }

@@ -7,9 +7,8 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "escort/core/mission.hpp"
 #include "escort/core/planner.hpp"
@@ -48,13 +47,15 @@ nlohmann::ordered_json runMission(int width, int height, const std::string& unkn
     total_d += d_ms;
     total_a += a_ms;
     if (m.tick() % 500 == 0)
-      std::fprintf(stderr, "  %dx%d %s tick %ld: repair %.3f ms, A* %.3f ms\n", width, height, unknown.c_str(), m.tick(),
-                   d_ms, a_ms);
+      std::fprintf(stderr, "  %dx%d %s tick %ld: repair %.3f ms, A* %.3f ms\n", width, height, unknown.c_str(),
+                   m.tick(), d_ms, a_ms);
   }
   (void)changed;
   std::sort(repair_ms.begin(), repair_ms.end());
   auto pct = [&](double p) {
-    return repair_ms.empty() ? 0.0 : repair_ms[std::min(repair_ms.size() - 1, static_cast<std::size_t>(p * repair_ms.size()))];
+    return repair_ms.empty()
+               ? 0.0
+               : repair_ms[std::min(repair_ms.size() - 1, static_cast<std::size_t>(p * repair_ms.size()))];
   };
   nlohmann::ordered_json j;
   j["map"] = std::to_string(width) + "x" + std::to_string(height);
@@ -81,9 +82,12 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--no-large") large = false;
-    else if (a == "--no-pessimistic") pessimistic = false;
-    else if (a == "--seed" && i + 1 < argc) seed = std::stoull(argv[++i]);
+    if (a == "--no-large")
+      large = false;
+    else if (a == "--no-pessimistic")
+      pessimistic = false;
+    else if (a == "--seed" && i + 1 < argc)
+      seed = std::stoull(argv[++i]);
     else if (a == "--help" || a == "-h") {
       std::cout << "escort-bench-planner [--seed N] [--no-large] [--no-pessimistic]\n"
                    "D* Lite repair vs A* from scratch on real missions' per-tick cost changes; the last\n"

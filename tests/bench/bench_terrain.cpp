@@ -20,9 +20,9 @@ void BM_GenerateMap(benchmark::State& state) {
     benchmark::DoNotOptimize(m.cells.data());
   }
   state.counters["cells"] = static_cast<double>(p.width) * p.height;
-  state.counters["ns_per_cell"] = benchmark::Counter(static_cast<double>(p.width) * p.height,
-                                                     benchmark::Counter::kIsIterationInvariantRate |
-                                                         benchmark::Counter::kInvert);
+  state.counters["ns_per_cell"] =
+      benchmark::Counter(static_cast<double>(p.width) * p.height,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_GenerateMap)->Args({250, 1000})->Args({4000, 4000})->Unit(benchmark::kMillisecond);
 

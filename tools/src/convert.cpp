@@ -5,25 +5,39 @@ namespace {
 const char* roleName(msg::Role r) { return r == msg::CONVOY ? "convoy" : "scout"; }
 const char* behaviourName(msg::Behaviour b) {
   switch (b) {
-    case msg::CIRCULAR_FORMATION: return "CF";
-    case msg::MOVE_TO_CONVOY: return "MC";
-    case msg::AVOID_OBSTACLE: return "AO";
-    case msg::FOLLOW_PLAN: return "follow_plan";
-    case msg::STOPPED: return "stopped";
-    default: return "none";
+    case msg::CIRCULAR_FORMATION:
+      return "CF";
+    case msg::MOVE_TO_CONVOY:
+      return "MC";
+    case msg::AVOID_OBSTACLE:
+      return "AO";
+    case msg::FOLLOW_PLAN:
+      return "follow_plan";
+    case msg::STOPPED:
+      return "stopped";
+    default:
+      return "none";
   }
 }
 const char* planStatusName(msg::PlanStatus s) {
   switch (s) {
-    case msg::OK: return "OK";
-    case msg::START_BLOCKED: return "START_BLOCKED";
-    case msg::GOAL_BLOCKED: return "GOAL_BLOCKED";
-    default: return "NO_PATH";
+    case msg::OK:
+      return "OK";
+    case msg::START_BLOCKED:
+      return "START_BLOCKED";
+    case msg::GOAL_BLOCKED:
+      return "GOAL_BLOCKED";
+    default:
+      return "NO_PATH";
   }
 }
 nlohmann::ordered_json intruder(const msg::IntruderState& s) {
-  return {{"id", s.id()}, {"x", s.x()}, {"y", s.y()}, {"heading", s.heading()},
-          {"mode", s.mode() == msg::PURSUE ? "pursue" : "wander"}, {"target", s.target()}};
+  return {{"id", s.id()},
+          {"x", s.x()},
+          {"y", s.y()},
+          {"heading", s.heading()},
+          {"mode", s.mode() == msg::PURSUE ? "pursue" : "wander"},
+          {"target", s.target()}};
 }
 }  // namespace
 
@@ -40,18 +54,33 @@ nlohmann::ordered_json toJson(const msg::Intruders& m) {
   return j;
 }
 nlohmann::ordered_json toJson(const msg::TerrainTile& m) {
-  return {{"tile_id", m.tile_id()}, {"tile_count", m.tile_count()}, {"map_width", m.map_width()},
-          {"map_height", m.map_height()}, {"x0", m.x0()}, {"y0", m.y0()}, {"width", m.width()},
-          {"height", m.height()}, {"cells", m.cells().size()}, {"map_digest", m.map_digest()},
-          {"start", {m.start_x(), m.start_y()}}, {"goal", {m.goal_x(), m.goal_y()}}};
+  return {{"tile_id", m.tile_id()},
+          {"tile_count", m.tile_count()},
+          {"map_width", m.map_width()},
+          {"map_height", m.map_height()},
+          {"x0", m.x0()},
+          {"y0", m.y0()},
+          {"width", m.width()},
+          {"height", m.height()},
+          {"cells", m.cells().size()},
+          {"map_digest", m.map_digest()},
+          {"start", {m.start_x(), m.start_y()}},
+          {"goal", {m.goal_x(), m.goal_y()}}};
 }
 nlohmann::ordered_json toJson(const msg::RobotPose& m) {
-  return {{"robot_id", m.robot_id()}, {"role", roleName(m.role())}, {"tick", m.tick()}, {"x", m.x()}, {"y", m.y()},
-          {"heading", m.heading()}, {"v", m.v()}, {"omega", m.omega()}, {"behaviour", behaviourName(m.behaviour())}};
+  return {{"robot_id", m.robot_id()},
+          {"role", roleName(m.role())},
+          {"tick", m.tick()},
+          {"x", m.x()},
+          {"y", m.y()},
+          {"heading", m.heading()},
+          {"v", m.v()},
+          {"omega", m.omega()},
+          {"behaviour", behaviourName(m.behaviour())}};
 }
 nlohmann::ordered_json toJson(const msg::MapPatch& m) {
-  nlohmann::ordered_json j{{"robot_id", m.robot_id()}, {"tick", m.tick()}, {"seq", m.seq()},
-                           {"cells", m.cell_index().size()}};
+  nlohmann::ordered_json j{
+      {"robot_id", m.robot_id()}, {"tick", m.tick()}, {"seq", m.seq()}, {"cells", m.cell_index().size()}};
   return j;
 }
 nlohmann::ordered_json toJson(const msg::Sightings& m) {
@@ -61,21 +90,26 @@ nlohmann::ordered_json toJson(const msg::Sightings& m) {
   return j;
 }
 nlohmann::ordered_json toJson(const msg::Plan& m) {
-  nlohmann::ordered_json j{{"tick", m.tick()}, {"status", planStatusName(m.status())}, {"cost", m.cost()},
-                           {"path_length", m.path_length()}};
+  nlohmann::ordered_json j{
+      {"tick", m.tick()}, {"status", planStatusName(m.status())}, {"cost", m.cost()}, {"path_length", m.path_length()}};
   auto& head = j["path_head"] = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < m.path().size() && i < 5; ++i) head.push_back({m.path()[i].x(), m.path()[i].y()});
   return j;
 }
 nlohmann::ordered_json toJson(const msg::Params& m) {
-  return {{"revision", m.revision()}, {"weights.distance", m.w_distance()}, {"weights.gradient", m.w_gradient()},
+  return {{"revision", m.revision()},
+          {"weights.distance", m.w_distance()},
+          {"weights.gradient", m.w_gradient()},
           {"weights.distance_transform", m.w_distance_transform()},
           {"weights.traversability", m.w_traversability()}};
 }
 nlohmann::ordered_json toJson(const msg::Status& m) {
   const char* phase = m.phase() == msg::WAITING ? "waiting" : (m.phase() == msg::RUNNING ? "running" : "finished");
-  nlohmann::ordered_json j{{"tick", m.tick()}, {"phase", phase}, {"convoy", {m.convoy_x(), m.convoy_y()}},
-                           {"distance_to_goal", m.distance_to_goal()}, {"convoy_contacts", m.convoy_contacts()},
+  nlohmann::ordered_json j{{"tick", m.tick()},
+                           {"phase", phase},
+                           {"convoy", {m.convoy_x(), m.convoy_y()}},
+                           {"distance_to_goal", m.distance_to_goal()},
+                           {"convoy_contacts", m.convoy_contacts()},
                            {"scout_contacts", m.scout_contacts()}};
   if (!m.report_json().empty()) j["report"] = nlohmann::ordered_json::parse(m.report_json(), nullptr, false);
   return j;

@@ -1,13 +1,11 @@
 // escort-ctl: operator commands to a running mission. `escort-ctl set weights.distance_transform=2`
 // publishes new planner weights on escort/params (transient local: a convoy that starts later gets
 // them too); `escort-ctl get` prints the weights in force.
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include <chrono>
 #include <cstdio>
-#include <thread>
-
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "escort/core/cli.hpp"
 #include "escort/core/error.hpp"
@@ -44,7 +42,8 @@ int main(int argc, char** argv) {
     escort::ConfigOptions cfg;
     auto* set = app.add_subcommand("set", "change planner weights mid-mission, e.g. set weights.distance_transform=2");
     std::vector<std::string> assignments;
-    set->add_option("assignment", assignments, "weights.KEY=VALUE (distance, gradient, distance_transform, traversability)")
+    set->add_option("assignment", assignments,
+                    "weights.KEY=VALUE (distance, gradient, distance_transform, traversability)")
         ->required();
     escort::addConfigOptions(*set, cfg);
     auto* get = app.add_subcommand("get", "print the planner weights in force (JSON)");
@@ -62,12 +61,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "escort-ctl: no weights published on this domain yet (the convoy uses its config)\n");
         return 1;
       }
-      std::printf("%s\n", nlohmann::ordered_json{{"revision", now->revision()}, {"weights.distance", now->w_distance()},
+      std::printf("%s\n", nlohmann::ordered_json{{"revision", now->revision()},
+                                                 {"weights.distance", now->w_distance()},
                                                  {"weights.gradient", now->w_gradient()},
                                                  {"weights.distance_transform", now->w_distance_transform()},
                                                  {"weights.traversability", now->w_traversability()}}
-                                .dump(2)
-                                .c_str());
+                              .dump(2)
+                              .c_str());
       return 0;
     }
     // Start from the weights in force (else the configuration), apply the assignments through the

@@ -1,6 +1,5 @@
 // escort-launch: starts the world, the convoy and N scouts as separate processes on this machine,
 // supervises them, kills scheduled scouts, shows progress, collects the report and cleans up.
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -8,17 +7,17 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 #include "escort/core/cli.hpp"
 #include "escort/core/error.hpp"
@@ -131,9 +130,10 @@ std::string describe(int status) {
 
 int main(int argc, char** argv) {
   return escort::runMain("escort-launch", [&] {
-    CLI::App app{"escort-launch: run a distributed escort mission on this machine: escort-world, escort-convoy\n"
-                 "and N escort-scout processes over Fast DDS. Exit 0 when the convoy reaches the goal, 1 when\n"
-                 "the mission ends otherwise or a process fails, 2 on bad input."};
+    CLI::App app{
+        "escort-launch: run a distributed escort mission on this machine: escort-world, escort-convoy\n"
+        "and N escort-scout processes over Fast DDS. Exit 0 when the convoy reaches the goal, 1 when\n"
+        "the mission ends otherwise or a process fails, 2 on bad input."};
     escort::ConfigOptions cfg;
     escort::addConfigOptions(app, cfg);
     int scouts = -1;
@@ -148,7 +148,9 @@ int main(int argc, char** argv) {
     app.add_option("--map", map_file, "8-bit terrain PNG instead of a generated map");
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
     auto* lk = app.add_flag("--lockstep", lockstep, "lockstep ticks: deterministic (the default)");
-    app.add_option("--rate", rate, "free-running at this many ticks per second")->excludes(lk)->check(CLI::PositiveNumber);
+    app.add_option("--rate", rate, "free-running at this many ticks per second")
+        ->excludes(lk)
+        ->check(CLI::PositiveNumber);
     app.add_option("--report", report_file, "write the JSON report here (default: in the log directory)");
     app.add_option("--picture", picture_file, "write a picture of the finished mission (PNG)");
     app.add_option("--kill", kills, "SIGKILL scout ID when the mission reaches TICK (repeatable), e.g. --kill 3@200")
@@ -181,11 +183,13 @@ int main(int argc, char** argv) {
         if (id < 1 || id > scouts || tick < 0) throw std::invalid_argument(k);
         kill_at[id] = tick;
       } catch (const std::exception&) {
-        throw escort::UsageError("--kill " + k + ": expected ID@TICK with 1 <= ID <= " + std::to_string(scouts) + " and TICK >= 0");
+        throw escort::UsageError("--kill " + k + ": expected ID@TICK with 1 <= ID <= " + std::to_string(scouts) +
+                                 " and TICK >= 0");
       }
     }
     const fs::path bin = fs::canonical("/proc/self/exe").parent_path();
-    const fs::path logs = log_dir.empty() ? fs::temp_directory_path() / ("escort-launch-" + std::to_string(getpid())) : fs::path(log_dir);
+    const fs::path logs =
+        log_dir.empty() ? fs::temp_directory_path() / ("escort-launch-" + std::to_string(getpid())) : fs::path(log_dir);
     fs::create_directories(logs);
     if (report_file.empty()) report_file = (logs / "report.json").string();
     fs::remove(report_file);
@@ -284,8 +288,10 @@ int main(int argc, char** argv) {
         for (auto& c : children) {
           if (!c.running) continue;
           int status = 0;
-          if (waitpid(c.pid, &status, WNOHANG) == c.pid) c.running = false, c.status = status;
-          else any = true;
+          if (waitpid(c.pid, &status, WNOHANG) == c.pid)
+            c.running = false, c.status = status;
+          else
+            any = true;
         }
         if (!any) return;
         std::this_thread::sleep_for(20ms);
@@ -322,12 +328,13 @@ int main(int argc, char** argv) {
     }
     std::ifstream in(report_file);
     const auto report = nlohmann::json::parse(in);
-    std::printf("outcome %s after %ld ticks: path %.1f cells, %ld street deviations, convoy exposure %ld (%ld contacts), "
-                "scout exposure %ld (%ld contacts)\n",
-                report["outcome"].get<std::string>().c_str(), report["ticks"].get<long>(),
-                report["convoy_path_length"].get<double>(), report["street_deviations"].get<long>(),
-                report["convoy_exposure"].get<long>(), report["convoy_contacts"].get<long>(),
-                report["scout_exposure"].get<long>(), report["scout_contacts"].get<long>());
+    std::printf(
+        "outcome %s after %ld ticks: path %.1f cells, %ld street deviations, convoy exposure %ld (%ld contacts), "
+        "scout exposure %ld (%ld contacts)\n",
+        report["outcome"].get<std::string>().c_str(), report["ticks"].get<long>(),
+        report["convoy_path_length"].get<double>(), report["street_deviations"].get<long>(),
+        report["convoy_exposure"].get<long>(), report["convoy_contacts"].get<long>(),
+        report["scout_exposure"].get<long>(), report["scout_contacts"].get<long>());
     std::printf("report: %s\n", report_file.c_str());
     if (!picture_file.empty()) std::printf("picture: %s\n", picture_file.c_str());
     return (report["outcome"] == "goal_reached" && !failed) ? 0 : 1;

@@ -1,6 +1,5 @@
 // escort-map: generate, inspect and render terrain maps (paper Fig. 1-2).
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "escort/core/cli.hpp"
@@ -10,8 +9,9 @@
 
 int main(int argc, char** argv) {
   return escort::runMain("escort-map", [&] {
-    CLI::App app{"escort-map: generate, inspect and render escort terrain maps (8-bit PNG, paper encoding:\n"
-                 "0 obstacle, 1-127 off-street height, 128-255 street height)"};
+    CLI::App app{
+        "escort-map: generate, inspect and render escort terrain maps (8-bit PNG, paper encoding:\n"
+        "0 obstacle, 1-127 off-street height, 128-255 street height)"};
     app.require_subcommand(1);
     escort::ConfigOptions cfg;
 

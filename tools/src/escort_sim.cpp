@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "escort/core/cli.hpp"
@@ -16,8 +15,9 @@
 
 int main(int argc, char** argv) {
   return escort::runMain("escort-sim", [&] {
-    CLI::App app{"escort-sim: run one convoy-escort mission in one process (lockstep, deterministic).\n"
-                 "Exit 0 when the convoy reaches the goal, 1 when the mission ends otherwise, 2 on bad input."};
+    CLI::App app{
+        "escort-sim: run one convoy-escort mission in one process (lockstep, deterministic).\n"
+        "Exit 0 when the convoy reaches the goal, 1 when the mission ends otherwise, 2 on bad input."};
     escort::ConfigOptions cfg;
     escort::addConfigOptions(app, cfg);
     std::optional<long long> seed;
@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
       if (t.tick == picture_at && !picture_file.empty())
         escort::savePicturePng(escort::renderMission(escort::pictureOf(mission)), picture_file, 1);
       if (quiet || (t.tick % (tty ? 10 : 200) != 0)) return;
-      std::fprintf(stderr, "%stick %5ld  to goal %7.1f cells  convoy contacts %3ld  scout contacts %4ld  scouts %2d  plan %s%s",
+      std::fprintf(stderr,
+                   "%stick %5ld  to goal %7.1f cells  convoy contacts %3ld  scout contacts %4ld  scouts %2d  plan %s%s",
                    tty ? "\r" : "", t.tick, t.distance_to_goal, t.convoy_contacts, t.scout_contacts, t.scouts_alive,
                    escort::toString(t.plan), tty ? "   " : "\n");
     });
@@ -61,11 +62,11 @@ int main(int argc, char** argv) {
     }
     if (!picture_file.empty() && (picture_at < 0 || picture_at >= m.ticks))
       escort::savePicturePng(escort::renderMission(escort::pictureOf(mission)), picture_file, 1);
-    std::printf("outcome %s after %ld ticks (%.2f s): path %.1f cells, %ld street deviations, convoy exposure %ld "
-                "(%ld contacts), scout exposure %ld (%ld contacts), formation radial error %.2f cells\n",
-                escort::toString(m.outcome), m.ticks, wall, m.convoy_path_length, m.street_deviations,
-                m.convoy_exposure, m.convoy_contacts, m.scout_exposure, m.scout_contacts,
-                m.formation.radial_error_mean);
+    std::printf(
+        "outcome %s after %ld ticks (%.2f s): path %.1f cells, %ld street deviations, convoy exposure %ld "
+        "(%ld contacts), scout exposure %ld (%ld contacts), formation radial error %.2f cells\n",
+        escort::toString(m.outcome), m.ticks, wall, m.convoy_path_length, m.street_deviations, m.convoy_exposure,
+        m.convoy_contacts, m.scout_exposure, m.scout_contacts, m.formation.radial_error_mean);
     if (!report_file.empty()) std::printf("report: %s\n", report_file.c_str());
     if (!picture_file.empty()) std::printf("picture: %s\n", picture_file.c_str());
     return m.outcome == escort::Outcome::GOAL_REACHED ? 0 : 1;

@@ -3,12 +3,12 @@
 //   escort-spy echo TOPIC [--count N]    print every sample of a topic as one JSON line
 //   escort-spy hz TOPIC                  sample rate of a topic
 //   escort-spy pub pose --id N --x X --y Y   publish robot poses (tests, manual pokes)
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastrtps/rtps/participant/ParticipantDiscoveryInfo.h>
 #include <fastrtps/rtps/reader/ReaderDiscoveryInfo.h>
 #include <fastrtps/rtps/writer/WriterDiscoveryInfo.h>
 
 #include <chrono>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -91,19 +91,23 @@ std::string topicKey(std::string name) {
 // Collects what discovery reports, for `list`.
 class DiscoveryLog : public fdds::DomainParticipantListener {
  public:
-  void on_participant_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(fdds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
     std::lock_guard lock(mutex_);
     const std::string name = info.info.m_participantName.to_string();
-    if (info.status == S::DISCOVERED_PARTICIPANT) participants_.insert(name);
-    else if (info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT) participants_.erase(name);
+    if (info.status == S::DISCOVERED_PARTICIPANT)
+      participants_.insert(name);
+    else if (info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT)
+      participants_.erase(name);
   }
   void on_publisher_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     std::lock_guard lock(mutex_);
     if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER)
       ++writers_[info.info.topicName().to_string() + " [" + info.info.typeName().to_string() + "]"];
   }
-  void on_subscriber_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+  void on_subscriber_discovery(fdds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
     std::lock_guard lock(mutex_);
     if (info.status == eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERED_READER)
       ++readers_[info.info.topicName().to_string() + " [" + info.info.typeName().to_string() + "]"];
@@ -116,7 +120,8 @@ class DiscoveryLog : public fdds::DomainParticipantListener {
     for (auto& [k, v] : writers_) topics.insert(k);
     for (auto& [k, v] : readers_) topics.insert(k);
     j["topics"] = nlohmann::ordered_json::array();
-    for (const auto& t : topics) j["topics"].push_back({{"topic", t}, {"writers", writers_[t]}, {"readers", readers_[t]}});
+    for (const auto& t : topics)
+      j["topics"].push_back({{"topic", t}, {"writers", writers_[t]}, {"readers", readers_[t]}});
     return j;
   }
 
@@ -130,8 +135,9 @@ class DiscoveryLog : public fdds::DomainParticipantListener {
 
 int main(int argc, char** argv) {
   return escort::runMain("escort-spy", [&] {
-    CLI::App app{"escort-spy: watch and poke escort's DDS topics.\nTopics: clock terrain intruders pose map_patch "
-                 "sightings plan params status (the escort/ prefix is optional)."};
+    CLI::App app{
+        "escort-spy: watch and poke escort's DDS topics.\nTopics: clock terrain intruders pose map_patch "
+        "sightings plan params status (the escort/ prefix is optional)."};
     app.require_subcommand(1);
     std::optional<int> domain;
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
@@ -184,7 +190,8 @@ int main(int argc, char** argv) {
     }
     escort::dds::Participant p(d, "escort-spy");
     if (*echo) {
-      const auto n = readers().at(topicKey(topic))(p, count, timeout, [](const auto& j) { std::cout << j.dump() << std::endl; });
+      const auto n =
+          readers().at(topicKey(topic))(p, count, timeout, [](const auto& j) { std::cout << j.dump() << std::endl; });
       return (timeout > 0 && n == 0) ? 1 : 0;
     }
     if (*wait) {

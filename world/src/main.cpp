@@ -9,8 +9,9 @@
 
 int main(int argc, char** argv) {
   return escort::runMain("escort-world", [&] {
-    CLI::App app{"escort-world: the world authority of a distributed escort mission. Publishes the terrain\n"
-                 "(tiles), the clock and the intruders over DDS, scores the mission and writes the report."};
+    CLI::App app{
+        "escort-world: the world authority of a distributed escort mission. Publishes the terrain\n"
+        "(tiles), the clock and the intruders over DDS, scores the mission and writes the report."};
     escort::ConfigOptions cfg;
     escort::addConfigOptions(app, cfg);
     std::optional<long long> seed;
@@ -22,10 +23,13 @@ int main(int argc, char** argv) {
     app.add_option("--seed", seed, "mission seed (mission.seed)")->check(CLI::Range(0LL, 4294967295LL));
     app.add_option("--map", map_file, "8-bit terrain PNG instead of a generated map")->excludes("--seed");
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
-    app.add_option("--scouts", scouts, "scouts to wait for before tick 0 (default: mission.scouts)")->check(CLI::Range(0, 64));
+    app.add_option("--scouts", scouts, "scouts to wait for before tick 0 (default: mission.scouts)")
+        ->check(CLI::Range(0, 64));
     app.add_option("--wait", opt.wait_s, "seconds to wait for the team before tick 0")->capture_default_str();
     auto* lk = app.add_flag("--lockstep", lockstep, "lockstep ticks: deterministic (the default)");
-    app.add_option("--rate", rate, "free-running at this many ticks per second")->excludes(lk)->check(CLI::PositiveNumber);
+    app.add_option("--rate", rate, "free-running at this many ticks per second")
+        ->excludes(lk)
+        ->check(CLI::PositiveNumber);
     app.add_option("--report", opt.report_file, "write the JSON report here");
     app.add_option("--picture", opt.picture_file, "write a picture of the finished mission (PNG)");
     app.add_option("--stats", opt.stats_file, "write tick round-trip statistics (JSON) here");
@@ -38,7 +42,8 @@ int main(int argc, char** argv) {
     opt.domain = escort::dds::resolveDomain(domain);
     opt.scouts = static_cast<int>(config.getInt("mission.scouts"));
     opt.rate_hz = rate;
-    auto map = map_file.empty() ? escort::generateMap(escort::mapGeneratorParams(config)) : escort::loadMapPng(map_file);
+    auto map =
+        map_file.empty() ? escort::generateMap(escort::mapGeneratorParams(config)) : escort::loadMapPng(map_file);
     escort::dds::installStopSignals();
     escort::world::WorldApp world(config, std::move(map), opt);
     return world.run();

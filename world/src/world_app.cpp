@@ -1,11 +1,10 @@
 #include "world_app.hpp"
 
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
 #include <thread>
 
@@ -37,8 +36,8 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   terrain_w_ = p.writer(p.topic<msg::TerrainTilePubSubType>(dds::topic::kTerrain));
   intruders_w_ = p.writer(p.topic<msg::IntrudersPubSubType>(dds::topic::kIntruders));
   status_w_ = p.writer(p.topic<msg::StatusPubSubType>(dds::topic::kStatus));
-  pose_r_ = p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_,
-                     fdds::StatusMask::liveliness_changed());
+  pose_r_ =
+      p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_, fdds::StatusMask::liveliness_changed());
   if (!opt_.picture_file.empty()) {  // the picture needs the plan and what was sensed
     plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
     patch_r_ = p.reader(p.topic<msg::MapPatchPubSubType>(dds::topic::kMapPatch));
@@ -138,22 +137,24 @@ bool WorldApp::waitForTeam() {
     pose_r_->wait_for_unread_message(kPoll);
     drainPoses(0, nullptr);
     dropDead();
-    const int scouts = static_cast<int>(std::count_if(joining_.begin(), joining_.end(), [](auto& kv) { return kv.first != kConvoyId; }));
+    const int scouts = static_cast<int>(
+        std::count_if(joining_.begin(), joining_.end(), [](auto& kv) { return kv.first != kConvoyId; }));
     const bool convoy = joining_.count(kConvoyId) > 0;
     if (!opt_.quiet && scouts + convoy != last_count) {
-      std::fprintf(stderr, "escort-world: waiting for the team: convoy %s, %d of %d scouts\n", convoy ? "ready" : "missing",
-                   scouts, opt_.scouts);
+      std::fprintf(stderr, "escort-world: waiting for the team: convoy %s, %d of %d scouts\n",
+                   convoy ? "ready" : "missing", scouts, opt_.scouts);
       last_count = scouts + convoy;
     }
     publishStatus(0, msg::WAITING);
     if (convoy && scouts >= opt_.scouts) break;
     if (SteadyClock::now() > deadline) {
       if (!convoy) {
-        std::fprintf(stderr, "escort-world: no convoy after %.0f s: is escort-convoy running on domain %d?\n", opt_.wait_s,
-                     opt_.domain);
+        std::fprintf(stderr, "escort-world: no convoy after %.0f s: is escort-convoy running on domain %d?\n",
+                     opt_.wait_s, opt_.domain);
         return false;
       }
-      std::fprintf(stderr, "escort-world: starting with %d of %d scouts after %.0f s\n", scouts, opt_.scouts, opt_.wait_s);
+      std::fprintf(stderr, "escort-world: starting with %d of %d scouts after %.0f s\n", scouts, opt_.scouts,
+                   opt_.wait_s);
       break;
     }
   }
@@ -162,8 +163,7 @@ bool WorldApp::waitForTeam() {
 
 bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) {
   // Lockstep: every roster robot's pose of this tick, or its death. Free-running: one period.
-  const auto period_end =
-      SteadyClock::now() + std::chrono::duration<double>(opt_.rate_hz ? 1.0 / *opt_.rate_hz : 0.0);
+  const auto period_end = SteadyClock::now() + std::chrono::duration<double>(opt_.rate_hz ? 1.0 / *opt_.rate_hz : 0.0);
   while (!dds::stopRequested()) {
     drainPoses(tick, &got);
     dropDead();
@@ -257,7 +257,8 @@ int WorldApp::run() {
     const auto outcome = world_.judge(static_cast<long>(k), convoy);
     publishStatus(k, outcome == Outcome::RUNNING ? msg::RUNNING : msg::FINISHED);
     if (!opt_.quiet && k % 100 == 0)
-      std::fprintf(stderr, "escort-world: tick %5llu  to goal %7.1f  convoy contacts %3ld  scout contacts %4ld  roster %zu\n",
+      std::fprintf(stderr,
+                   "escort-world: tick %5llu  to goal %7.1f  convoy contacts %3ld  scout contacts %4ld  roster %zu\n",
                    static_cast<unsigned long long>(k), world_.distanceToGoal(convoy.pose),
                    world_.metrics().convoy_contacts, world_.metrics().scout_contacts, current_.size());
     if (outcome != Outcome::RUNNING) break;
@@ -277,10 +278,11 @@ int WorldApp::run() {
   clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
   const auto& m = world_.metrics();
-  std::printf("outcome %s after %ld ticks: path %.1f cells, %ld street deviations, convoy exposure %ld (%ld contacts), "
-              "scout exposure %ld (%ld contacts)\n",
-              toString(m.outcome), m.ticks, m.convoy_path_length, m.street_deviations, m.convoy_exposure,
-              m.convoy_contacts, m.scout_exposure, m.scout_contacts);
+  std::printf(
+      "outcome %s after %ld ticks: path %.1f cells, %ld street deviations, convoy exposure %ld (%ld contacts), "
+      "scout exposure %ld (%ld contacts)\n",
+      toString(m.outcome), m.ticks, m.convoy_path_length, m.street_deviations, m.convoy_exposure, m.convoy_contacts,
+      m.scout_exposure, m.scout_contacts);
   return 0;
 }
 

@@ -20,12 +20,12 @@ namespace escort::world {
 /// @brief Options of escort-world beyond the mission's Config.
 struct WorldOptions {
   int domain = 0;
-  int scouts = 8;              ///< robots expected before tick 0: the convoy and this many scouts
-  double wait_s = 30;          ///< how long to wait for them
+  int scouts = 8;                 ///< robots expected before tick 0: the convoy and this many scouts
+  double wait_s = 30;             ///< how long to wait for them
   std::optional<double> rate_hz;  ///< free-running mode; lockstep when empty
   std::string report_file;
   std::string picture_file;
-  std::string stats_file;      ///< tick round-trip statistics (JSON), for the benchmarks
+  std::string stats_file;  ///< tick round-trip statistics (JSON), for the benchmarks
   bool quiet = false;
 };
 
@@ -63,7 +63,7 @@ class WorldApp {
   std::vector<Cell> plan_;
   Grid<std::uint8_t> known_;
   std::vector<double> rtt_us_;
-  double mission_s_ = 0;  // tick 0 to the end
+  double mission_s_ = 0;                                                 // tick 0 to the end
   std::optional<std::chrono::steady_clock::time_point> convoy_suspect_;  // liveliness lost at
 };
 

@@ -1,13 +1,11 @@
-#include "escort/core/belief_map.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 #include <set>
 
+#include "escort/core/belief_map.hpp"
 #include "escort/core/intruder_layer.hpp"
-
 #include "escort/core/terrain.hpp"
 
 using namespace escort;
@@ -105,8 +103,8 @@ TEST(BeliefMap, dangerOfTwoIntrudersIsTheNearestOne) {
   EXPECT_NEAR(b.danger(10 * 60 + 13), 0.7, 0.01);  // 3 cells from each
   b.applySightings(2, {{2, 50.5, 10.5}});
   b.update(2);
-  EXPECT_NEAR(b.danger(10 * 60 + 13), 0.7, 0.01);   // still 3 cells from intruder 1
-  EXPECT_NEAR(b.danger(10 * 60 + 16), 0.4, 0.01);   // 6 cells from intruder 1 now
+  EXPECT_NEAR(b.danger(10 * 60 + 13), 0.7, 0.01);  // still 3 cells from intruder 1
+  EXPECT_NEAR(b.danger(10 * 60 + 16), 0.4, 0.01);  // 6 cells from intruder 1 now
 }
 
 TEST(BeliefMap, regionUpdatedDangerEqualsAFullDistanceTransform) {

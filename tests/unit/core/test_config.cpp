@@ -1,11 +1,10 @@
-#include "escort/core/config.hpp"
-
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "escort/core/config.hpp"
 #include "escort/core/error.hpp"
 
 using namespace escort;

@@ -1,9 +1,8 @@
-#include "escort/core/dstar_lite.hpp"
-
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include "escort/core/dstar_lite.hpp"
 #include "escort/core/planner.hpp"
 
 using namespace escort;
@@ -55,7 +54,7 @@ RC_GTEST_PROP(DStarLite, equalsDijkstraAfterEveryRepair, ()) {
                       *rc::gen::inRange(0, 3) * 1.0};
   CostGrid grid(w, h, weights);
   const auto cells = *rc::gen::container<std::vector<std::uint32_t>>(static_cast<std::size_t>(w * h),
-                                                                      rc::gen::arbitrary<std::uint32_t>());
+                                                                     rc::gen::arbitrary<std::uint32_t>());
   for (std::size_t i = 0; i < grid.size(); ++i) grid.set(i, randomCell(cells[i]));
   const Cell start{*rc::gen::inRange(0, w), *rc::gen::inRange(0, h)};
   const Cell goal{*rc::gen::inRange(0, w), *rc::gen::inRange(0, h)};

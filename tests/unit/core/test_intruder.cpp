@@ -1,9 +1,8 @@
-#include "escort/core/intruder.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "escort/core/intruder.hpp"
 #include "escort/core/map_generator.hpp"
 
 using namespace escort;

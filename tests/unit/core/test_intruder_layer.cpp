@@ -1,9 +1,9 @@
-#include "escort/core/intruder_layer.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+
+#include "escort/core/intruder_layer.hpp"
 
 using namespace escort;
 

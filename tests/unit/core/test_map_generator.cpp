@@ -1,8 +1,7 @@
-#include "escort/core/map_generator.hpp"
-
 #include <gtest/gtest.h>
 
 #include "escort/core/error.hpp"
+#include "escort/core/map_generator.hpp"
 
 using namespace escort;
 

@@ -1,13 +1,12 @@
-#include "escort/core/map_io.hpp"
-
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "escort/core/error.hpp"
 #include "escort/core/map_generator.hpp"
+#include "escort/core/map_io.hpp"
 
 using namespace escort;
 namespace fs = std::filesystem;

@@ -1,7 +1,8 @@
-#include "escort/core/mission.hpp"
-
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
+
+#include "escort/core/mission.hpp"
 
 using namespace escort;
 
@@ -24,8 +25,10 @@ TEST(Mission, fiftySeededMissionsReachTheGoalWithoutAScoutInAnObstacle) {
       inside = inside || isObstacle(m.world().map().cells[cellAt(m.convoyState().pose.x, m.convoyState().pose.y)]);
     }
     EXPECT_FALSE(inside) << "seed " << seed << ": a robot stood in an obstacle";
-    if (m.world().metrics().outcome == Outcome::GOAL_REACHED) ++reached;
-    else std::printf("seed %d ended %s\n", seed, toString(m.world().metrics().outcome));
+    if (m.world().metrics().outcome == Outcome::GOAL_REACHED)
+      ++reached;
+    else
+      std::printf("seed %d ended %s\n", seed, toString(m.world().metrics().outcome));
   }
   EXPECT_GE(reached, 48);
 }

@@ -1,5 +1,3 @@
-#include "escort/core/scout.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +6,7 @@
 
 #include "escort/core/error.hpp"
 #include "escort/core/rng.hpp"
+#include "escort/core/scout.hpp"
 #include "escort/core/terrain.hpp"
 
 using namespace escort;
@@ -46,8 +45,9 @@ class FormationHarness {
     convoy_ = {kConvoyId, {200.5, 150.5, M_PI / 2, speed, 0}, Behaviour::FOLLOW_PLAN};
     for (int id = 1; id <= n; ++id) {
       const double a = rng.uniform(-M_PI, M_PI), r = rng.uniform(3, 20);
-      brains_.emplace(id, ScoutBrain(id, {convoy_.pose.x + r * std::cos(a), convoy_.pose.y + r * std::sin(a),
-                                          rng.uniform(-M_PI, M_PI), 0, 0},
+      brains_.emplace(id, ScoutBrain(id,
+                                     {convoy_.pose.x + r * std::cos(a), convoy_.pose.y + r * std::sin(a),
+                                      rng.uniform(-M_PI, M_PI), 0, 0},
                                      p_, terrain_.width(), terrain_.height()));
       states_[id] = {id, brains_.at(id).pose(), Behaviour::NONE};
     }
@@ -128,7 +128,7 @@ TEST(ScoutFormation, reSpreadsEvenlyAfterScoutsAreLost) {
 
 TEST(ScoutFormation, bisectorOfNeighbours) {
   std::vector<RobotState> ring = {{1, {10, 0, 0, 0, 0}, {}}, {2, {0, 10, 0, 0, 0}, {}}, {3, {-10, 0, 0, 0, 0}, {}}};
-  EXPECT_NEAR(formationAngle(2, 0, 0, ring), M_PI / 2, 1e-9);  // between 0 and pi
+  EXPECT_NEAR(formationAngle(2, 0, 0, ring), M_PI / 2, 1e-9);       // between 0 and pi
   EXPECT_NEAR(formationAngle(3, 0, 0, ring), -3 * M_PI / 4, 1e-9);  // between pi and 0 the long way: 5 pi / 4
   std::vector<RobotState> two = {{1, {10, 0, 0, 0, 0}, {}}, {2, {0, 10, 0, 0, 0}, {}}};
   EXPECT_NEAR(formationAngle(1, 0, 0, two), wrapAngle(M_PI / 2 + M_PI), 1e-9);  // opposite the other
@@ -139,7 +139,7 @@ TEST(ScoutObstacleAvoidance, getsRoundAUShapedBuilding) {
   // other side of its closed end, so the straight way is blocked and only going round works.
   auto p = params();
   Grid<std::uint8_t> terrain(200, 300, encodeOffStreet(0.3));
-  for (int x = 60; x <= 140; ++x) terrain(x, 150) = kObstacle;           // the closed end
+  for (int x = 60; x <= 140; ++x) terrain(x, 150) = kObstacle;                   // the closed end
   for (int y = 80; y <= 150; ++y) terrain(60, y) = terrain(140, y) = kObstacle;  // the arms
   std::vector<IntruderState> none;
   ScoutBrain scout(1, {100.5, 130.5, M_PI / 2, 0, 0}, p, 200, 300);
@@ -187,6 +187,4 @@ TEST(Fuzzy, controllersHaveTheDesignedSigns) {
   EXPECT_LT(std::abs(c.speed(0.31, 0.1) - c.speed(0.30, 0.1)), 0.05);
 }
 
-TEST(Fuzzy, badRuleBaseIsAConfigError) {
-  EXPECT_THROW(FuzzyController("/nonexistent/rules.fll"), ConfigError);
-}
+TEST(Fuzzy, badRuleBaseIsAConfigError) { EXPECT_THROW(FuzzyController("/nonexistent/rules.fll"), ConfigError); }

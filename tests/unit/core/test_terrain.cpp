@@ -1,6 +1,6 @@
-#include "escort/core/terrain.hpp"
-
 #include <gtest/gtest.h>
+
+#include "escort/core/terrain.hpp"
 
 using namespace escort;
 

@@ -1,11 +1,10 @@
-#include "escort/core/visibility.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 
 #include "escort/core/terrain.hpp"
+#include "escort/core/visibility.hpp"
 
 using namespace escort;
 
@@ -54,8 +53,8 @@ TEST(Footprint, wallsHideWhatLiesBehindThem) {
   EXPECT_TRUE(has(45, 40));   // the wall face
   EXPECT_FALSE(has(50, 40));  // behind it
   EXPECT_FALSE(has(60, 42));
-  EXPECT_TRUE(has(30, 40));   // the open side
-  for (auto i : seen) {       // every seen cell is in line of sight through the same kind of ray
+  EXPECT_TRUE(has(30, 40));  // the open side
+  for (auto i : seen) {      // every seen cell is in line of sight through the same kind of ray
     const Cell c = g.cellOf(i);
     EXPECT_LE((c.x - 40) * (c.x - 40) + (c.y - 40) * (c.y - 40), 900);
   }

@@ -38,10 +38,10 @@ struct IntruderSighting {
 /// @brief The parameters of a belief map.
 struct BeliefParams {
   UnknownPolicy unknown = UnknownPolicy::OPTIMISTIC;
-  double danger_radius = 30;   ///< R, cells
-  int inflation = 2;           ///< convoy.size, cells
-  long intruder_memory = 60;   ///< ticks
-  int danger_hysteresis = 2;   ///< cells an intruder moves before the danger layer follows it
+  double danger_radius = 30;  ///< R, cells
+  int inflation = 2;          ///< convoy.size, cells
+  long intruder_memory = 60;  ///< ticks
+  int danger_hysteresis = 2;  ///< cells an intruder moves before the danger layer follows it
   CostWeights weights;
 };
 
@@ -98,8 +98,8 @@ class BeliefMap {
   Grid<std::uint8_t> dirty_;
   std::vector<std::uint32_t> changes_;
   std::map<int, Known> intruders_;
-  std::map<int, Cell> drawn_;   // intruder cells the danger layer currently shows
-  std::vector<Cell> disc_;      // offsets within the inflation radius
+  std::map<int, Cell> drawn_;  // intruder cells the danger layer currently shows
+  std::vector<Cell> disc_;     // offsets within the inflation radius
   CostGrid costs_;
   std::size_t known_count_ = 0;
 };

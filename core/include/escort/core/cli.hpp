@@ -2,12 +2,11 @@
 /// @file cli.hpp
 /// @brief Options every escort program shares (--config, --set) and the exit-code contract:
 /// 0 success, 1 mission failure, 2 bad input (usage, configuration, map).
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "escort/core/config.hpp"
 

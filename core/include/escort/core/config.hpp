@@ -20,14 +20,14 @@ enum class ConfigType { INT, DOUBLE, BOOL, CHOICE };
 
 /// @brief One key of the schema.
 struct ConfigKey {
-  std::string key;          ///< dotted name, e.g. "scout.r_scout"
+  std::string key;  ///< dotted name, e.g. "scout.r_scout"
   ConfigType type;
-  std::string default_value;///< as written in YAML
-  double min = 0;           ///< inclusive lower bound (INT, DOUBLE)
-  double max = 0;           ///< inclusive upper bound (INT, DOUBLE)
+  std::string default_value;         ///< as written in YAML
+  double min = 0;                    ///< inclusive lower bound (INT, DOUBLE)
+  double max = 0;                    ///< inclusive upper bound (INT, DOUBLE)
   std::vector<std::string> choices;  ///< allowed values (CHOICE)
-  std::string unit;         ///< "cells", "cells/tick", "ticks", "radians", "" ...
-  std::string doc;          ///< one line
+  std::string unit;                  ///< "cells", "cells/tick", "ticks", "radians", "" ...
+  std::string doc;                   ///< one line
 };
 
 /// @brief The whole schema, in the order of config/default.yaml.

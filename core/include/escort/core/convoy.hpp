@@ -25,16 +25,16 @@ struct ScoutReport {
 /// @brief What the convoy receives at tick k.
 struct ConvoyInputs {
   long tick = 0;
-  const Grid<std::uint8_t>* terrain = nullptr;           ///< true terrain, its sensors' source
-  const std::vector<IntruderState>* intruders = nullptr; ///< true intruder states at tick k
-  std::vector<ScoutReport> reports;                      ///< the scouts' reports of tick k-1
-  std::optional<CostWeights> weights;                    ///< new planner weights, if changed
+  const Grid<std::uint8_t>* terrain = nullptr;            ///< true terrain, its sensors' source
+  const std::vector<IntruderState>* intruders = nullptr;  ///< true intruder states at tick k
+  std::vector<ScoutReport> reports;                       ///< the scouts' reports of tick k-1
+  std::optional<CostWeights> weights;                     ///< new planner weights, if changed
 };
 
 /// @brief What the convoy publishes for tick k.
 struct ConvoyOutputs {
   RobotState state;
-  PlanResult plan;            ///< the repaired plan, from the convoy's cell before it moved
+  PlanResult plan;  ///< the repaired plan, from the convoy's cell before it moved
   std::size_t changed_cells = 0;
   bool arrived = false;
 };
@@ -57,7 +57,9 @@ class ConvoyBrain {
   };
   const Timing& timing() const { return timing_; }
   /// @brief Bytes per cell held for planning: belief layers, cost grid, D* Lite (heap included).
-  double plannerBytesPerCell() const { return BeliefMap::kBytesPerCell + CostGrid::kBytesPerCell + planner_->bytesPerCell(); }
+  double plannerBytesPerCell() const {
+    return BeliefMap::kBytesPerCell + CostGrid::kBytesPerCell + planner_->bytesPerCell();
+  }
 
  private:
   std::vector<Cell> escapeRoute(Cell from) const;

@@ -18,9 +18,9 @@
 ///
 /// Costs are integers (cost units, 1000 per cell of distance at w_d = 1), so that D* Lite and
 /// Dijkstra agree exactly: no floating-point ties. The two terms are rounded apart so that the cell
-/// term can be cached per cell (straight and diagonal) and the gradient term read from a table. The heuristic is the octile distance with the
-/// smallest straight and diagonal step costs, llround(1000 w_d) and llround(1414.2 w_d), which is
-/// consistent because every step costs at least that.
+/// term can be cached per cell (straight and diagonal) and the gradient term read from a table. The heuristic is the
+/// octile distance with the smallest straight and diagonal step costs, llround(1000 w_d) and llround(1414.2 w_d), which
+/// is consistent because every step costs at least that.
 #include <array>
 #include <cmath>
 #include <cstdint>

@@ -62,7 +62,7 @@ class DStarLite {
   void remove(std::uint32_t u) {
     if (open_[u]) open_[u] = 0, --open_count_;
   }
-  bool topEntry(Entry& e);  // drops stale entries; false when the queue is empty
+  bool topEntry(Entry& e);                    // drops stale entries; false when the queue is empty
   Cost bestSuccessor(std::uint32_t u) const;  // min over succ of c(u, s') + g(s')
   void computeShortestPath();
 

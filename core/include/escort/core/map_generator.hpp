@@ -12,14 +12,14 @@ namespace escort {
 
 /// @brief Parameters of the generator; sizes in cells.
 struct MapGeneratorParams {
-  int width = 250;          ///< cells, 16..8000
-  int height = 1000;        ///< cells, 16..8000
-  std::uint64_t seed = 1;   ///< same seed, same bytes
-  double street_spacing = 140;   ///< mean distance between parallel streets, cells
-  double building_density = 0.12;///< target share of the map covered by buildings
-  double tree_density = 0.0015;  ///< tree clusters per cell
-  int clearance = 2;        ///< the route is guaranteed for a robot of this radius, cells
-  double noise_scale = 90;  ///< Perlin feature size, cells
+  int width = 250;                 ///< cells, 16..8000
+  int height = 1000;               ///< cells, 16..8000
+  std::uint64_t seed = 1;          ///< same seed, same bytes
+  double street_spacing = 140;     ///< mean distance between parallel streets, cells
+  double building_density = 0.12;  ///< target share of the map covered by buildings
+  double tree_density = 0.0015;    ///< tree clusters per cell
+  int clearance = 2;               ///< the route is guaranteed for a robot of this radius, cells
+  double noise_scale = 90;         ///< Perlin feature size, cells
 };
 
 /// @brief Generates a map. Deterministic: equal params give equal bytes on every platform.

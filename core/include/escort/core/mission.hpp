@@ -32,12 +32,12 @@ struct TickInfo {
 
 /// @brief Time spent per part of a tick, summed over the mission (seconds).
 struct TickBreakdown {
-  double scouts_s = 0;      ///< scout sensing, behaviours and control
-  double sensing_s = 0;     ///< the convoy's own sensing
-  double fusion_s = 0;      ///< applying patches and sightings
-  double danger_s = 0;      ///< intruder forgetting and the distance transform
-  double planning_s = 0;    ///< D* Lite repair and path extraction
-  double world_s = 0;       ///< scoring and the intruders' step
+  double scouts_s = 0;    ///< scout sensing, behaviours and control
+  double sensing_s = 0;   ///< the convoy's own sensing
+  double fusion_s = 0;    ///< applying patches and sightings
+  double danger_s = 0;    ///< intruder forgetting and the distance transform
+  double planning_s = 0;  ///< D* Lite repair and path extraction
+  double world_s = 0;     ///< scoring and the intruders' step
 };
 
 /// @brief A mission in one process.

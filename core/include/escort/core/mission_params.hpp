@@ -42,10 +42,10 @@ MissionParams missionParams(const Config& config);
 
 /// @brief A planar pose (cells, radians) with speed and turn rate.
 struct Pose {
-  double x = 0, y = 0;       ///< cells
-  double heading = 0;        ///< radians, 0 = +x, counter-clockwise (towards +y)
-  double v = 0;              ///< cells/tick
-  double omega = 0;          ///< radians/tick
+  double x = 0, y = 0;  ///< cells
+  double heading = 0;   ///< radians, 0 = +x, counter-clockwise (towards +y)
+  double v = 0;         ///< cells/tick
+  double omega = 0;     ///< radians/tick
   friend bool operator==(const Pose&, const Pose&) = default;
 };
 

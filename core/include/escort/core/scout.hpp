@@ -35,18 +35,18 @@ namespace escort {
 /// @brief What a scout receives at tick k.
 struct ScoutInputs {
   long tick = 0;
-  const Grid<std::uint8_t>* terrain = nullptr;          ///< true terrain, the sensors' source
-  const std::vector<IntruderState>* intruders = nullptr;///< true intruder states at tick k
-  RobotState convoy;                                    ///< the convoy at tick k-1
-  std::vector<RobotState> scouts;                       ///< alive scouts at tick k-1 (self may be among them)
+  const Grid<std::uint8_t>* terrain = nullptr;            ///< true terrain, the sensors' source
+  const std::vector<IntruderState>* intruders = nullptr;  ///< true intruder states at tick k
+  RobotState convoy;                                      ///< the convoy at tick k-1
+  std::vector<RobotState> scouts;                         ///< alive scouts at tick k-1 (self may be among them)
 };
 
 /// @brief What a scout publishes for tick k.
 struct ScoutOutputs {
-  RobotState state;                          ///< pose and behaviour at tick k
-  MapPatch patch;                            ///< cells seen for the first time
-  std::vector<IntruderSighting> sightings;   ///< intruders seen within r_scout_detect
-  double goal_x = 0, goal_y = 0;             ///< Rc', cells (for monitors and tests)
+  RobotState state;                         ///< pose and behaviour at tick k
+  MapPatch patch;                           ///< cells seen for the first time
+  std::vector<IntruderSighting> sightings;  ///< intruders seen within r_scout_detect
+  double goal_x = 0, goal_y = 0;            ///< Rc', cells (for monitors and tests)
 };
 
 /// @brief The three fuzzy controllers of a scout, loaded from config/fuzzy.

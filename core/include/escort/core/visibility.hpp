@@ -50,8 +50,8 @@ class FootprintSensor {
 
  private:
   struct RayNode {
-    std::int16_t dx, dy;   // offset from the centre
-    std::uint32_t skip;    // index just past this node's subtree
+    std::int16_t dx, dy;  // offset from the centre
+    std::uint32_t skip;   // index just past this node's subtree
   };
   void buildRays(double radius);
 

@@ -26,23 +26,23 @@ const char* toString(Outcome o);
 
 /// @brief Formation quality over the ticks scored.
 struct FormationStats {
-  double radial_error_mean = 0;       ///< mean |distance to convoy - d_safety| over scouts and ticks, cells
-  double radial_error_max = 0;        ///< cells
-  double spacing_error_mean = 0;      ///< mean |gap - 2 pi / N| / (2 pi / N) over gaps and ticks
+  double radial_error_mean = 0;           ///< mean |distance to convoy - d_safety| over scouts and ticks, cells
+  double radial_error_max = 0;            ///< cells
+  double spacing_error_mean = 0;          ///< mean |gap - 2 pi / N| / (2 pi / N) over gaps and ticks
   double largest_uncovered_arc_mean = 0;  ///< mean over ticks of the largest angular gap, radians
   double largest_uncovered_arc_max = 0;   ///< radians
-  long ticks = 0;                     ///< ticks with at least one scout
+  long ticks = 0;                         ///< ticks with at least one scout
 };
 
 /// @brief Everything the report says.
 struct MissionMetrics {
   Outcome outcome = Outcome::RUNNING;
-  long ticks = 0;                     ///< ticks run (to the goal when reached)
-  double convoy_path_length = 0;      ///< cells
-  long street_deviations = 0;         ///< street -> off-street transitions of the convoy
-  long convoy_exposure = 0;           ///< ticks
+  long ticks = 0;                 ///< ticks run (to the goal when reached)
+  double convoy_path_length = 0;  ///< cells
+  long street_deviations = 0;     ///< street -> off-street transitions of the convoy
+  long convoy_exposure = 0;       ///< ticks
   long convoy_contacts = 0;
-  long scout_exposure = 0;            ///< ticks, summed over scouts
+  long scout_exposure = 0;  ///< ticks, summed over scouts
   long scout_contacts = 0;
   std::map<int, long> scout_exposure_per_scout;
   std::map<int, long> scout_contacts_per_scout;

@@ -11,7 +11,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-
 #include <map>
 #include <memory>
 #include <optional>
@@ -71,15 +70,13 @@ class Participant {
   }
 
   /// @brief A writer on @p t with the QoS profile named like the topic.
-  eprosima::fastdds::dds::DataWriter* writer(eprosima::fastdds::dds::Topic* t,
-                                             eprosima::fastdds::dds::DataWriterListener* listener = nullptr,
-                                             eprosima::fastdds::dds::StatusMask mask =
-                                                 eprosima::fastdds::dds::StatusMask::none());
+  eprosima::fastdds::dds::DataWriter* writer(
+      eprosima::fastdds::dds::Topic* t, eprosima::fastdds::dds::DataWriterListener* listener = nullptr,
+      eprosima::fastdds::dds::StatusMask mask = eprosima::fastdds::dds::StatusMask::none());
   /// @brief A reader on @p t with the QoS profile named like the topic.
-  eprosima::fastdds::dds::DataReader* reader(eprosima::fastdds::dds::Topic* t,
-                                             eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
-                                             eprosima::fastdds::dds::StatusMask mask =
-                                                 eprosima::fastdds::dds::StatusMask::none());
+  eprosima::fastdds::dds::DataReader* reader(
+      eprosima::fastdds::dds::Topic* t, eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
+      eprosima::fastdds::dds::StatusMask mask = eprosima::fastdds::dds::StatusMask::none());
 
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   int domain() const { return domain_; }

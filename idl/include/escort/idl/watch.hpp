@@ -6,7 +6,6 @@
 /// drains what they saw.
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
-
 #include <map>
 #include <mutex>
 #include <set>
