@@ -218,12 +218,12 @@ void WorldApp::finishMission() {
 }
 
 int WorldApp::run() {
-  for (auto& t : dds::toTiles(world_.map()))
+  auto tiles = dds::toTiles(world_.map());
+  for (auto& t : tiles)
     if (!terrain_w_->write(&t)) throw Error("DDS: write on escort/terrain failed");
   if (!opt_.quiet)
     std::fprintf(stderr, "escort-world: domain %d, map %d x %d published as %zu tiles, %s\n", opt_.domain,
-                 world_.map().width(), world_.map().height(), dds::toTiles(world_.map()).size(),
-                 opt_.rate_hz ? "free-running" : "lockstep");
+                 world_.map().width(), world_.map().height(), tiles.size(), opt_.rate_hz ? "free-running" : "lockstep");
   if (!waitForTeam()) return dds::stopRequested() ? 0 : 1;
   current_ = joining_;
   joining_.clear();

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# An operator changes the planner weights mid-mission with escort-ctl: the convoy applies the new
+# revision at its next tick and echoes the weights in force; bad keys are refused (exit 2).
+source "$(dirname "$0")/lib.sh"
+start world "$BIN/escort-world" --scouts 1 --rate 50
+start convoy "$BIN/escort-convoy"
+start scout1 "$BIN/escort-scout" --id 1 --set mission.scouts=1
+"$BIN/escort-spy" wait 20 --timeout 60 >/dev/null || fail "no tick 20"
+"$BIN/escort-ctl" get >"$WORK/before.json" || fail "escort-ctl get found no weights"
+grep -q '"weights.traversability": 0.0' "$WORK/before.json" || fail "$(cat "$WORK/before.json")"
+"$BIN/escort-ctl" set weights.traversability=5 weights.distance_transform=2 || fail "escort-ctl set failed"
+wait_log "$WORK/convoy.log" "new weights (revision 1)" 10 || fail "the convoy did not apply the new weights"
+"$BIN/escort-ctl" get >"$WORK/after.json" || fail "escort-ctl get failed"
+grep -q '"revision": 1' "$WORK/after.json" || fail "$(cat "$WORK/after.json")"
+grep -q '"weights.traversability": 5.0' "$WORK/after.json" || fail "$(cat "$WORK/after.json")"
+grep -q '"weights.distance_transform": 2.0' "$WORK/after.json" || fail "$(cat "$WORK/after.json")"
+rc=0; "$BIN/escort-ctl" set weights.distance=-3 >/dev/null 2>&1 || rc=$?
+((rc == 2)) || fail "an out-of-range weight must be refused with 2, got $rc"
+echo "ok"
