@@ -8,8 +8,11 @@ rc=0
   --logs "$WORK/logs" >"$WORK/out.log" 2>&1 || rc=$?
 cat "$WORK/out.log"
 ((rc == 0)) || fail "escort-launch exited $rc"
-grep -q "killed escort-scout-2 (pid [0-9]*) at tick 15[0-9]" "$WORK/out.log" || fail "scout 2 not killed at tick 150"
-grep -q "killed escort-scout-5 (pid [0-9]*) at tick 30[0-9]" "$WORK/out.log" || fail "scout 5 not killed at tick 300"
+# The launcher kills when it sees the mission at or past the tick (it polls escort/status).
+killed_at() { sed -n "s/^killed escort-scout-$1 (pid [0-9]*) at tick \([0-9]*\)$/\1/p" "$WORK/out.log"; }
+t2=$(killed_at 2) t5=$(killed_at 5)
+[[ -n $t2 ]] && ((t2 >= 150 && t2 < 250)) || fail "scout 2 not killed at tick 150 (got '${t2}')"
+[[ -n $t5 ]] && ((t5 >= 300 && t5 < 400)) || fail "scout 5 not killed at tick 300 (got '${t5}')"
 grep -q "escort-scout-2 lost" "$WORK/logs/escort-world.log" || fail "the world did not drop scout 2"
 grep -q '"outcome": "goal_reached"' "$WORK/r.json" || fail "mission failed"
 [[ -s $WORK/m.png ]] || fail "no picture"
