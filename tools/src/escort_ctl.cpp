@@ -89,12 +89,16 @@ int main(int argc, char** argv) {
     const auto w = escort::missionParams(config).belief.weights;
     auto m = escort::dds::toMsg(now ? now->revision() + 1 : 1, w);
     auto* writer = p.writer(topic);
-    for (int i = 0; i < 40; ++i) {  // wait (bounded) for the convoy's reader, so that it gets it live
+    // Wait (bounded) for a reader besides our own (which matches at once): the convoy's, so that the
+    // sample reaches it before this process, and with it the transient-local copy, goes.
+    bool convoy = false;
+    for (int i = 0; i < 100 && !convoy; ++i) {
       eprosima::fastdds::dds::PublicationMatchedStatus st;
       writer->get_publication_matched_status(st);
-      if (st.current_count > 0) break;
-      std::this_thread::sleep_for(50ms);
+      convoy = st.current_count >= 2;
+      if (!convoy) std::this_thread::sleep_for(50ms);
     }
+    if (!convoy) std::fprintf(stderr, "escort-ctl: warning: no convoy matched on this domain; publishing anyway\n");
     if (!writer->write(&m)) throw escort::Error("DDS: write on escort/params failed");
     writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
     std::printf("published weights revision %llu: distance %g, gradient %g, distance_transform %g, traversability %g\n",
