@@ -6,6 +6,12 @@
 
 namespace escort::dds {
 
+// The core's enums and the IDL's are converted by value: keep them in the same order.
+static_assert(static_cast<int>(Behaviour::STOPPED) == msg::STOPPED &&
+              static_cast<int>(Behaviour::AVOID_OBSTACLE) == msg::AVOID_OBSTACLE);
+static_assert(static_cast<int>(PlanStatus::NO_PATH) == msg::NO_PATH &&
+              static_cast<int>(PlanStatus::GOAL_BLOCKED) == msg::GOAL_BLOCKED);
+
 msg::RobotPose toMsg(const RobotState& s, std::uint64_t tick) {
   msg::RobotPose m;
   m.robot_id(s.id);

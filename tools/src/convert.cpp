@@ -1,36 +1,14 @@
 #include "convert.hpp"
 
+#include "escort/core/mission_params.hpp"
+#include "escort/core/planner.hpp"
+
 namespace escort::tools {
 namespace {
 const char* roleName(msg::Role r) { return r == msg::CONVOY ? "convoy" : "scout"; }
-const char* behaviourName(msg::Behaviour b) {
-  switch (b) {
-    case msg::CIRCULAR_FORMATION:
-      return "CF";
-    case msg::MOVE_TO_CONVOY:
-      return "MC";
-    case msg::AVOID_OBSTACLE:
-      return "AO";
-    case msg::FOLLOW_PLAN:
-      return "follow_plan";
-    case msg::STOPPED:
-      return "stopped";
-    default:
-      return "none";
-  }
-}
-const char* planStatusName(msg::PlanStatus s) {
-  switch (s) {
-    case msg::OK:
-      return "OK";
-    case msg::START_BLOCKED:
-      return "START_BLOCKED";
-    case msg::GOAL_BLOCKED:
-      return "GOAL_BLOCKED";
-    default:
-      return "NO_PATH";
-  }
-}
+// The names are the core's own (toString), so that the spy and the reports speak alike.
+const char* behaviourName(msg::Behaviour b) { return toString(static_cast<Behaviour>(b)); }
+const char* planStatusName(msg::PlanStatus s) { return toString(static_cast<PlanStatus>(s)); }
 nlohmann::ordered_json intruder(const msg::IntruderState& s) {
   return {{"id", s.id()},
           {"x", s.x()},

@@ -107,9 +107,10 @@ TEST(BeliefMap, dangerOfTwoIntrudersIsTheNearestOne) {
   EXPECT_NEAR(b.danger(10 * 60 + 16), 0.4, 0.01);  // 6 cells from intruder 1 now
 }
 
-TEST(BeliefMap, regionUpdatedDangerEqualsAFullDistanceTransform) {
-  // Random walkers, sighted and forgotten over many ticks: the danger layer kept up to date by
-  // windows must match one computed from scratch with OpenCV over the whole map.
+namespace {
+// Random walkers, sighted and forgotten over many ticks: the danger layer kept up to date by
+// windows must match one computed from scratch with OpenCV over the whole map.
+void expectRegionDangerMatchesFullTransform(int walker_count) {
   BeliefParams p = params();
   p.danger_radius = 12;
   p.danger_hysteresis = 1;
@@ -117,7 +118,7 @@ TEST(BeliefMap, regionUpdatedDangerEqualsAFullDistanceTransform) {
   BeliefMap b(90, 70, p);
   std::mt19937 rng(11);
   std::vector<std::pair<double, double>> walkers;
-  for (int i = 0; i < 20; ++i) walkers.push_back({rng() % 90 + 0.5, rng() % 70 + 0.5});
+  for (int i = 0; i < walker_count; ++i) walkers.push_back({rng() % 90 + 0.5, rng() % 70 + 0.5});
   for (long t = 0; t < 120; ++t) {
     std::vector<IntruderSighting> seen;
     for (std::size_t i = 0; i < walkers.size(); ++i) {
@@ -135,45 +136,16 @@ TEST(BeliefMap, regionUpdatedDangerEqualsAFullDistanceTransform) {
   int worst = 0;
   for (int y = 0; y < 70; ++y)
     for (int x = 0; x < 90; ++x) {
-      const double dt = full(x, y);
-      const int expect = static_cast<int>(std::lround(std::max(0.0, 1.0 - dt / 12.0) * 255.0));
+      const int expect = static_cast<int>(std::lround(std::max(0.0, 1.0 - full(x, y) / 12.0) * 255.0));
       worst = std::max(worst, std::abs(expect - static_cast<int>(std::lround(b.danger(y * 90 + x) * 255))));
     }
   EXPECT_LE(worst, 1) << "quantised danger differs by more than one level";
 }
+}  // namespace
 
+TEST(BeliefMap, regionUpdatedDangerEqualsAFullDistanceTransform) { expectRegionDangerMatchesFullTransform(20); }
+
+// 40 walkers in a small map: windows hold more than 12 intruders, so OpenCV does the transform.
 TEST(BeliefMap, regionUpdatedDangerEqualsAFullDistanceTransformWithCrowds) {
-  // 40 walkers in a small map: windows hold more than 12 intruders, so OpenCV does the transform.
-  // Random walkers, sighted and forgotten over many ticks: the danger layer kept up to date by
-  // windows must match one computed from scratch with OpenCV over the whole map.
-  BeliefParams p = params();
-  p.danger_radius = 12;
-  p.danger_hysteresis = 1;
-  p.intruder_memory = 4;
-  BeliefMap b(90, 70, p);
-  std::mt19937 rng(11);
-  std::vector<std::pair<double, double>> walkers;
-  for (int i = 0; i < 40; ++i) walkers.push_back({rng() % 90 + 0.5, rng() % 70 + 0.5});
-  for (long t = 0; t < 120; ++t) {
-    std::vector<IntruderSighting> seen;
-    for (std::size_t i = 0; i < walkers.size(); ++i) {
-      auto& [x, y] = walkers[i];
-      x = std::clamp(x + static_cast<int>(rng() % 3) - 1, 0.5, 89.5);
-      y = std::clamp(y + static_cast<int>(rng() % 3) - 1, 0.5, 69.5);
-      if (rng() % 3) seen.push_back({static_cast<int>(i), x, y});
-    }
-    b.applySightings(t, seen);
-    b.update(t);
-  }
-  std::vector<Cell> known;
-  for (const auto& [id, k] : b.knownIntruders()) known.push_back(k.cell);
-  const auto full = intruderDistance(90, 70, known);
-  int worst = 0;
-  for (int y = 0; y < 70; ++y)
-    for (int x = 0; x < 90; ++x) {
-      const double dt = full(x, y);
-      const int expect = static_cast<int>(std::lround(std::max(0.0, 1.0 - dt / 12.0) * 255.0));
-      worst = std::max(worst, std::abs(expect - static_cast<int>(std::lround(b.danger(y * 90 + x) * 255))));
-    }
-  EXPECT_LE(worst, 1) << "quantised danger differs by more than one level";
+  expectRegionDangerMatchesFullTransform(40);
 }
