@@ -12,7 +12,8 @@
        repaired within about 50 ms instead of stalling a lockstep tick for seconds.
      - keyed topics: unlimited instances (Fast DDS allows 10 by default; a map has more tiles and a
        team more robots).
-     - patches and sightings: reliable keep-all, so the convoy's belief never misses a cell.
+     - reports (a scout's patch and sightings of a tick): reliable keep-all, so the convoy's belief
+       never misses a cell.
      - terrain, plan, params, status: transient local, so late joiners get the current state. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -101,22 +102,12 @@
       </qos>
     </data_reader>
 
-    <data_writer profile_name="escort/map_patch">
+    <data_writer profile_name="escort/report">
       <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_writer>
-    <data_reader profile_name="escort/map_patch">
-      <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
-    </data_reader>
-
-    <data_writer profile_name="escort/sightings">
-      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
-      <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
-    </data_writer>
-    <data_reader profile_name="escort/sightings">
+    <data_reader profile_name="escort/report">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_reader>

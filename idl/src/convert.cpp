@@ -52,21 +52,14 @@ std::vector<IntruderState> fromMsg(const std::vector<msg::IntruderState>& m) {
   return out;
 }
 
-msg::MapPatch toMsg(int robot_id, std::uint64_t tick, std::uint64_t seq, const MapPatch& p) {
-  msg::MapPatch m;
+msg::Report toMsg(int robot_id, std::uint64_t tick, std::uint64_t seq, const MapPatch& p,
+                  const std::vector<IntruderSighting>& s) {
+  msg::Report m;
   m.robot_id(robot_id);
   m.tick(tick);
   m.seq(seq);
   m.cell_index(p.cells);
   m.value(p.values);
-  return m;
-}
-
-msg::Sightings toMsg(int robot_id, std::uint64_t tick, std::uint64_t seq, const std::vector<IntruderSighting>& s) {
-  msg::Sightings m;
-  m.robot_id(robot_id);
-  m.tick(tick);
-  m.seq(seq);
   for (const auto& x : s) {
     msg::Sighting one;
     one.intruder_id(x.id);
@@ -77,7 +70,7 @@ msg::Sightings toMsg(int robot_id, std::uint64_t tick, std::uint64_t seq, const 
   return m;
 }
 
-std::vector<IntruderSighting> fromMsg(const msg::Sightings& m) {
+std::vector<IntruderSighting> sightingsOf(const msg::Report& m) {
   std::vector<IntruderSighting> out;
   for (const auto& s : m.sightings()) out.push_back({s.intruder_id(), s.x(), s.y()});
   return out;

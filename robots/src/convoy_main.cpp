@@ -17,31 +17,21 @@ namespace fdds = eprosima::fastdds::dds;
 // The scouts' reports, buffered by (scout, tick) until the convoy fuses them.
 class ReportInbox {
  public:
-  ReportInbox(fdds::DataReader* patches, fdds::DataReader* sightings) : patches_(patches), sightings_(sightings) {}
+  explicit ReportInbox(fdds::DataReader* reports) : reports_(reports) {}
 
   void drain() {
-    escort::msg::MapPatch p;
-    escort::msg::Sightings s;
+    escort::msg::Report m;
     fdds::SampleInfo info;
-    while (patches_->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK)
+    while (reports_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
       if (info.valid_data) {
-        auto& r = slot(p.robot_id(), p.tick());
-        r.patch.cells = p.cell_index();
-        r.patch.values = p.value();
-        r.have_patch = true;
-      }
-    while (sightings_->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK)
-      if (info.valid_data) {
-        auto& r = slot(s.robot_id(), s.tick());
-        r.sightings = escort::dds::fromMsg(s);
-        r.have_sightings = true;
+        auto& r = inbox_[{m.robot_id(), m.tick()}];
+        r.patch.cells = std::move(m.cell_index());
+        r.patch.values = std::move(m.value());
+        r.sightings = escort::dds::sightingsOf(m);
       }
   }
-  void wait(double seconds) { patches_->wait_for_unread_message(eprosima::fastrtps::Duration_t(seconds)); }
-  bool complete(int id, std::uint64_t tick) const {
-    auto it = inbox_.find({id, tick});
-    return it != inbox_.end() && it->second.have_patch && it->second.have_sightings;
-  }
+  void wait(double seconds) { reports_->wait_for_unread_message(eprosima::fastrtps::Duration_t(seconds)); }
+  bool complete(int id, std::uint64_t tick) const { return inbox_.count({id, tick}) > 0; }
   // Takes the reports of `ids` at `tick` (what is there), and every report of any tick <= `upto`.
   std::vector<escort::ScoutReport> take(const std::vector<int>& ids, std::uint64_t tick, bool everything) {
     std::vector<escort::ScoutReport> out;
@@ -64,10 +54,8 @@ class ReportInbox {
   struct Slot {
     escort::MapPatch patch;
     std::vector<escort::IntruderSighting> sightings;
-    bool have_patch = false, have_sightings = false;
   };
-  Slot& slot(int id, std::uint64_t tick) { return inbox_[{id, tick}]; }
-  fdds::DataReader *patches_, *sightings_;
+  fdds::DataReader* reports_;
   std::map<std::pair<int, std::uint64_t>, Slot> inbox_;
 };
 
@@ -93,8 +81,7 @@ int main(int argc, char** argv) {
     try {
       escort::robots::RobotLink link(escort::dds::resolveDomain(domain), escort::kConvoyId, wait_s);
       auto& p = link.participant();
-      ReportInbox inbox(p.reader(p.topic<escort::msg::MapPatchPubSubType>(escort::dds::topic::kMapPatch)),
-                        p.reader(p.topic<escort::msg::SightingsPubSubType>(escort::dds::topic::kSightings)));
+      ReportInbox inbox(p.reader(p.topic<escort::msg::ReportPubSubType>(escort::dds::topic::kReport)));
       auto* params_topic = p.topic<escort::msg::ParamsPubSubType>(escort::dds::topic::kParams);
       auto* params_r = p.reader(params_topic);
       // The convoy echoes the weights in force (transient local), so that escort-ctl get/set see

@@ -28,8 +28,7 @@ int main(int argc, char** argv) {
     try {
       escort::robots::RobotLink link(escort::dds::resolveDomain(domain), id, wait_s);
       auto& p = link.participant();
-      auto* patch_w = p.writer(p.topic<escort::msg::MapPatchPubSubType>(escort::dds::topic::kMapPatch));
-      auto* sight_w = p.writer(p.topic<escort::msg::SightingsPubSubType>(escort::dds::topic::kSightings));
+      auto* report_w = p.writer(p.topic<escort::msg::ReportPubSubType>(escort::dds::topic::kReport));
       const auto map = link.waitTerrain();
       const int n = std::max(params.scouts, id);
       auto brain = std::make_unique<escort::ScoutBrain>(id, escort::initialScoutPose(map, id, n), params, map.width(),
@@ -88,11 +87,8 @@ int main(int argc, char** argv) {
           if (pose.robot_id() != escort::kConvoyId) in.scouts.push_back(escort::dds::fromMsg(pose));
         const auto out = brain->step(in);
         state = out.state;
-        auto patch = escort::dds::toMsg(id, clock->tick(), seq, out.patch);
-        auto sightings = escort::dds::toMsg(id, clock->tick(), seq, out.sightings);
-        ++seq;
-        if (!patch_w->write(&patch) || !sight_w->write(&sightings))
-          throw escort::Error("DDS: write of the scout's reports failed");
+        auto report = escort::dds::toMsg(id, clock->tick(), seq++, out.patch, out.sightings);
+        if (!report_w->write(&report)) throw escort::Error("DDS: write on escort/report failed");
         link.publishPose(state, clock->tick());
       }
       return 0;

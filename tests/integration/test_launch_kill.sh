@@ -3,9 +3,20 @@
 # nothing is left behind: no process, no stale shared-memory file of this run.
 source "$(dirname "$0")/lib.sh"
 before=$(ls /dev/shm | sort)
+start launch "$BIN/escort-launch" --seed 5 --scouts 6 --kill 2@150 --kill 5@300 --report "$WORK/r.json" \
+  --picture "$WORK/m.png" --logs "$WORK/logs"
+launcher=${PIDS[-1]}
+# Lockstep children run under SCHED_BATCH (policy 3, field 41 of /proc/PID/stat), threads included.
+wait_log "$WORK/launch.log" "started escort-scout-1 " 20 || fail "the launcher did not start scout 1"
+scout1=$(sed -n 's/^started escort-scout-1 *pid \([0-9]*\)$/\1/p' "$WORK/launch.log")
+sleep 0.5
+for task in /proc/"$scout1"/task/*; do
+  policy=$(sed 's/^.*) //' "$task/stat" | awk '{print $39}')
+  [[ $policy == 3 ]] || fail "scout 1 thread ${task##*/} runs under policy $policy, not SCHED_BATCH (3)"
+done
 rc=0
-"$BIN/escort-launch" --seed 5 --scouts 6 --kill 2@150 --kill 5@300 --report "$WORK/r.json" --picture "$WORK/m.png" \
-  --logs "$WORK/logs" >"$WORK/out.log" 2>&1 || rc=$?
+wait_pid "$launcher" 120 || rc=$?
+cp "$WORK/launch.log" "$WORK/out.log"
 cat "$WORK/out.log"
 ((rc == 0)) || fail "escort-launch exited $rc"
 # The launcher kills when it sees the mission at or past the tick (it polls escort/status).

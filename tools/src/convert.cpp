@@ -56,13 +56,9 @@ nlohmann::ordered_json toJson(const msg::RobotPose& m) {
           {"omega", m.omega()},
           {"behaviour", behaviourName(m.behaviour())}};
 }
-nlohmann::ordered_json toJson(const msg::MapPatch& m) {
+nlohmann::ordered_json toJson(const msg::Report& m) {
   nlohmann::ordered_json j{
       {"robot_id", m.robot_id()}, {"tick", m.tick()}, {"seq", m.seq()}, {"cells", m.cell_index().size()}};
-  return j;
-}
-nlohmann::ordered_json toJson(const msg::Sightings& m) {
-  nlohmann::ordered_json j{{"robot_id", m.robot_id()}, {"tick", m.tick()}, {"seq", m.seq()}};
   j["sightings"] = nlohmann::ordered_json::array();
   for (const auto& s : m.sightings()) j["sightings"].push_back({{"id", s.intruder_id()}, {"x", s.x()}, {"y", s.y()}});
   return j;

@@ -1,6 +1,7 @@
 // escort-launch: starts the world, the convoy and N scouts as separate processes on this machine,
 // supervises them, kills scheduled scouts, shows progress, collects the report and cleans up.
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -160,6 +161,11 @@ int main(int argc, char** argv) {
     app.add_option("--stats", stats_file, "write tick round-trip statistics (JSON) here");
     app.add_option("--rss", rss_file, "write each process's peak resident memory (JSON) here");
     app.add_flag("-q,--quiet", quiet, "no progress lines");
+    std::string sched;
+    app.add_option("--sched", sched,
+                   "scheduling policy of the processes: batch (default in lockstep: fewer preemptions, more "
+                   "throughput) or other (default with --rate: lowest latency)")
+        ->check(CLI::IsMember({"batch", "other"}));
     bool clean_only = false;
     app.add_flag("--clean-shm", clean_only,
                  "only remove the Fast DDS shared-memory files in /dev/shm that no process holds, and exit");
@@ -200,6 +206,17 @@ int main(int argc, char** argv) {
     common.insert(common.end(), {"--set", "mission.scouts=" + std::to_string(scouts)});
     if (seed) common.insert(common.end(), {"--set", "mission.seed=" + std::to_string(*seed)});
 
+    // SCHED_BATCH (any user may choose it; the children inherit it) turns off wakeup preemption.
+    // A lockstep tick is a burst of DDS hand-offs between ten processes on a few cores; under
+    // SCHED_OTHER each hand-off preempts the thread that made it. Measured on this 2-core machine
+    // (perf stat, default mission): 130 k context switches -> 59 k. (posix_spawnattr cannot set
+    // SCHED_BATCH: glibc accepts only OTHER, FIFO and RR there.)
+    if (sched.empty()) sched = rate ? "other" : "batch";
+    if (sched == "batch") {
+      sched_param sp{};
+      if (sched_setscheduler(0, SCHED_BATCH, &sp) != 0 && !quiet)
+        std::fprintf(stderr, "escort-launch: cannot switch to SCHED_BATCH (%s); going on\n", std::strerror(errno));
+    }
     escort::dds::installStopSignals();
     const auto shm_before = shmEntries();
     std::vector<Child> children;

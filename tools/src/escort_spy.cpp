@@ -69,8 +69,7 @@ const std::map<std::string, Reader>& readers() {
       {"terrain", makeReader<m::TerrainTilePubSubType, m::TerrainTile>(t::kTerrain)},
       {"intruders", makeReader<m::IntrudersPubSubType, m::Intruders>(t::kIntruders)},
       {"pose", makeReader<m::RobotPosePubSubType, m::RobotPose>(t::kPose)},
-      {"map_patch", makeReader<m::MapPatchPubSubType, m::MapPatch>(t::kMapPatch)},
-      {"sightings", makeReader<m::SightingsPubSubType, m::Sightings>(t::kSightings)},
+      {"report", makeReader<m::ReportPubSubType, m::Report>(t::kReport)},
       {"plan", makeReader<m::PlanPubSubType, m::Plan>(t::kPlan)},
       {"params", makeReader<m::ParamsPubSubType, m::Params>(t::kParams)},
       {"status", makeReader<m::StatusPubSubType, m::Status>(t::kStatus)},
@@ -136,8 +135,8 @@ class DiscoveryLog : public fdds::DomainParticipantListener {
 int main(int argc, char** argv) {
   return escort::runMain("escort-spy", [&] {
     CLI::App app{
-        "escort-spy: watch and poke escort's DDS topics.\nTopics: clock terrain intruders pose map_patch "
-        "sightings plan params status (the escort/ prefix is optional)."};
+        "escort-spy: watch and poke escort's DDS topics.\nTopics: clock terrain intruders pose report "
+        "plan params status (the escort/ prefix is optional)."};
     app.require_subcommand(1);
     std::optional<int> domain;
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");

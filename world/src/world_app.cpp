@@ -40,7 +40,7 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
       p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_, fdds::StatusMask::liveliness_changed());
   if (!opt_.picture_file.empty()) {  // the picture needs the plan and what was sensed
     plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
-    patch_r_ = p.reader(p.topic<msg::MapPatchPubSubType>(dds::topic::kMapPatch));
+    patch_r_ = p.reader(p.topic<msg::ReportPubSubType>(dds::topic::kReport));
   }
 }
 
@@ -66,7 +66,7 @@ void WorldApp::drainPoses(std::uint64_t tick, std::map<int, RobotState>* got) {
 
 void WorldApp::drainPatches() {
   if (!patch_r_) return;
-  msg::MapPatch m;
+  msg::Report m;
   fdds::SampleInfo info;
   while (patch_r_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
     if (info.valid_data)

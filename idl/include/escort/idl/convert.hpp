@@ -22,9 +22,9 @@ msg::IntruderState toMsg(const IntruderState& s);
 IntruderState fromMsg(const msg::IntruderState& m);
 std::vector<IntruderState> fromMsg(const std::vector<msg::IntruderState>& m);
 
-msg::MapPatch toMsg(int robot_id, std::uint64_t tick, std::uint64_t seq, const MapPatch& p);
-msg::Sightings toMsg(int robot_id, std::uint64_t tick, std::uint64_t seq, const std::vector<IntruderSighting>& s);
-std::vector<IntruderSighting> fromMsg(const msg::Sightings& m);
+msg::Report toMsg(int robot_id, std::uint64_t tick, std::uint64_t seq, const MapPatch& p,
+                  const std::vector<IntruderSighting>& s);
+std::vector<IntruderSighting> sightingsOf(const msg::Report& m);
 
 msg::Plan toMsg(std::uint64_t tick, const PlanResult& p);
 msg::Params toMsg(std::uint64_t revision, const CostWeights& w);
