@@ -51,9 +51,10 @@ void BeliefMap::refreshCell(std::size_t i) {
     c.danger = pess ? 255 : danger_.at(i);
   }
   c.blocked = obstacles_near_.at(i) > 0;
+  const CellCost before = costs_.get(i);
   if (costs_.set(i, c) && !dirty_.at(i)) {
     dirty_.at(i) = 1;
-    changes_.push_back(static_cast<std::uint32_t>(i));
+    changes_.push_back({static_cast<std::uint32_t>(i), before});
   }
 }
 
@@ -184,9 +185,9 @@ void BeliefMap::recomputeDanger(int x0, int y0, int x1, int y1) {
     }
 }
 
-std::vector<std::uint32_t> BeliefMap::takeChanges() {
-  for (auto i : changes_) dirty_.at(i) = 0;
-  std::vector<std::uint32_t> out;
+std::vector<CellChange> BeliefMap::takeChanges() {
+  for (const auto& ch : changes_) dirty_.at(ch.cell) = 0;
+  std::vector<CellChange> out;
   out.swap(changes_);
   return out;
 }

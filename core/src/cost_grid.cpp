@@ -14,14 +14,18 @@ CostGrid::CostGrid(int width, int height, CostWeights weights)
   setWeights(weights);
 }
 
-void CostGrid::cacheCell(std::size_t i) {
-  const std::uint8_t f = flags_.at(i);
-  const double a = weights_.distance + ((f & kOffStreet) ? weights_.traversability : 0.0) +
-                   weights_.distance_transform * (danger_.at(i) / 255.0);
+Cost CostGrid::cellTerm(bool off_street, std::uint8_t danger, bool diagonal) const {
+  const double a =
+      weights_.distance + (off_street ? weights_.traversability : 0.0) + weights_.distance_transform * (danger / 255.0);
   // a >= 0, so adding 0.5 and truncating is llround (half away from zero), without the libm call.
-  auto round = [](double x) { return std::min<Cost>(static_cast<Cost>(x + 0.5), INT32_MAX / 4); };
-  cell_straight_[i] = static_cast<std::int32_t>(round(1000.0 * (1.0 * a)));
-  cell_diag_[i] = static_cast<std::int32_t>(round(1000.0 * (1.4142135623730951 * a)));
+  const double l = diagonal ? 1.4142135623730951 : 1.0;
+  return std::min<Cost>(static_cast<Cost>(1000.0 * (l * a) + 0.5), INT32_MAX / 4);
+}
+
+void CostGrid::cacheCell(std::size_t i) {
+  const bool off = flags_.at(i) & kOffStreet;
+  cell_straight_[i] = static_cast<std::int32_t>(cellTerm(off, danger_.at(i), false));
+  cell_diag_[i] = static_cast<std::int32_t>(cellTerm(off, danger_.at(i), true));
 }
 
 bool CostGrid::set(std::size_t i, const CellCost& c) {

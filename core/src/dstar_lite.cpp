@@ -10,8 +10,7 @@ DStarLite::DStarLite(const CostGrid& grid, Cell start, Cell goal)
   goal_i_ = static_cast<std::uint32_t>(grid_.index(goal_));
   g_.assign(grid_.size(), kInfiniteCost);
   rhs_.assign(grid_.size(), kInfiniteCost);
-  stamp_.assign(grid_.size(), 0);
-  open_.assign(grid_.size(), 0);
+  pos_.assign(grid_.size(), kNotQueued);
   mark_.assign(grid_.size(), 0);
   reset();
 }
@@ -19,8 +18,7 @@ DStarLite::DStarLite(const CostGrid& grid, Cell start, Cell goal)
 void DStarLite::reset() {  // Initialize() of Fig. 4
   std::fill(g_.begin(), g_.end(), kInfiniteCost);
   std::fill(rhs_.begin(), rhs_.end(), kInfiniteCost);
-  std::fill(open_.begin(), open_.end(), 0);
-  open_count_ = 0;
+  std::fill(pos_.begin(), pos_.end(), kNotQueued);
   heap_.clear();
   km_ = 0;
   last_ = start_;
@@ -34,35 +32,65 @@ DStarLite::Key DStarLite::calculateKey(std::uint32_t s) const {
   return {m + grid_.heuristic(start_, grid_.cellOf(s)) + km_, m};
 }
 
-void DStarLite::push(std::uint32_t u, Key k) {
-  if (!open_[u]) open_[u] = 1, ++open_count_;
-  heap_.push_back({k, u, ++stamp_[u]});
-  std::push_heap(heap_.begin(), heap_.end(), Later{});
-  if (heap_.size() >
-      open_count_ + std::max<std::size_t>(open_count_ / 2, 4096)) {  // a third stale: compact (amortised O(1))
-    std::erase_if(heap_, [&](const Entry& e) { return !open_[e.cell] || e.stamp != stamp_[e.cell]; });
-    std::make_heap(heap_.begin(), heap_.end(), Later{});
-    if (heap_.capacity() > 2 * heap_.size() + 8192) heap_.shrink_to_fit();
+void DStarLite::siftUp(std::size_t i) {
+  const Entry e = heap_[i];
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 2;
+    if (!(e.key < heap_[parent].key)) break;
+    place(i, heap_[parent]);
+    i = parent;
   }
+  place(i, e);
 }
 
-bool DStarLite::topEntry(Entry& e) {
-  while (!heap_.empty()) {
-    const Entry& top = heap_.front();
-    if (open_[top.cell] && top.stamp == stamp_[top.cell]) {
-      e = top;
-      return true;
-    }
-    std::pop_heap(heap_.begin(), heap_.end(), Later{});
-    heap_.pop_back();
+void DStarLite::siftDown(std::size_t i) {
+  const Entry e = heap_[i];
+  const std::size_t n = heap_.size();
+  for (;;) {
+    std::size_t child = 2 * i + 1;
+    if (child >= n) break;
+    if (child + 1 < n && heap_[child + 1].key < heap_[child].key) ++child;
+    if (!(heap_[child].key < e.key)) break;
+    place(i, heap_[child]);
+    i = child;
   }
-  return false;
+  place(i, e);
+}
+
+void DStarLite::push(std::uint32_t u, Key k) {
+  const std::uint32_t p = pos_[u];
+  if (p == kNotQueued) {
+    heap_.push_back({k, u});
+    pos_[u] = static_cast<std::uint32_t>(heap_.size() - 1);
+    siftUp(heap_.size() - 1);
+    return;
+  }
+  const Key old = heap_[p].key;
+  heap_[p].key = k;
+  if (k < old)
+    siftUp(p);
+  else if (old < k)
+    siftDown(p);
+}
+
+void DStarLite::remove(std::uint32_t u) {
+  const std::uint32_t p = pos_[u];
+  if (p == kNotQueued) return;
+  pos_[u] = kNotQueued;
+  const Entry last = heap_.back();
+  heap_.pop_back();
+  if (p == heap_.size()) return;  // it was the last slot
+  place(p, last);
+  if (p > 0 && last.key < heap_[(p - 1) / 2].key)
+    siftUp(p);
+  else
+    siftDown(p);
 }
 
 void DStarLite::updateVertex(std::uint32_t u) {
   if (g_[u] != rhs_[u])
-    push(u, calculateKey(u));  // insert or update (the old entry goes stale)
-  else if (open_[u])
+    push(u, calculateKey(u));  // insert or update in place
+  else
     remove(u);
 }
 
@@ -81,8 +109,8 @@ Cost DStarLite::bestSuccessor(std::uint32_t u) const {
 }
 
 void DStarLite::computeShortestPath() {
-  Entry top;
-  while (topEntry(top) && (top.key < calculateKey(start_i_) || rhs_[start_i_] > g_[start_i_])) {
+  while (!heap_.empty() && (heap_.front().key < calculateKey(start_i_) || rhs_[start_i_] > g_[start_i_])) {
+    const Entry top = heap_.front();
     const std::uint32_t u = top.cell;
     const Key k_old = top.key, k_new = calculateKey(u);
     ++expanded_;
@@ -155,6 +183,45 @@ void DStarLite::cellsChanged(const std::vector<std::uint32_t>& cells) {
   }
 }
 
+void DStarLite::cellsChanged(const std::vector<CellChange>& changes) {
+  // With the gradient term a changed height also changes the edges out of a cell: the general
+  // repair above handles that.
+  if (grid_.hasGradient()) {
+    std::vector<std::uint32_t> cells;
+    cells.reserve(changes.size());
+    for (const auto& ch : changes) cells.push_back(ch.cell);
+    cellsChanged(cells);
+    return;
+  }
+  // Without it c(u, x) depends on x alone, so a change of x changes only the edges into x, and
+  // only the rhs of x's neighbours (never rhs(x)). Fig. 4 of Koenig & Likhachev, for each edge
+  // (n, x) with c_old -> c: if c_old > c, rhs(n) = min(rhs(n), c + g(x)); else if rhs(n) was
+  // c_old + g(x), recompute it. While g(x) is infinite no neighbour's rhs depends on x.
+  for (const auto& ch : changes) {
+    const std::uint32_t x = ch.cell;
+    const Cost gx = g_[x];
+    if (gx >= kInfiniteCost) continue;
+    const Cell cx = grid_.cellOf(x);
+    for (int k = 0; k < 8; ++k) {
+      const Cell cn{cx.x + kNeighbourDx[k], cx.y + kNeighbourDy[k]};
+      if (!grid_.inside(cn)) continue;
+      const auto n = static_cast<std::uint32_t>(grid_.index(cn));
+      if (n == goal_i_) continue;
+      const bool diagonal = k >= 4;
+      const Cost c_new = grid_.edgeTo(n, x, diagonal), c_old = grid_.edgeBefore(ch.before, diagonal);
+      if (c_new < c_old) {
+        if (c_new + gx < rhs_[n]) {
+          rhs_[n] = c_new + gx;
+          updateVertex(n);
+        }
+      } else if (c_new > c_old && c_old < kInfiniteCost && rhs_[n] == c_old + gx) {
+        rhs_[n] = bestSuccessor(n);
+        updateVertex(n);
+      }
+    }
+  }
+}
+
 void DStarLite::weightsChanged() { reset(); }
 
 PlanResult DStarLite::plan() {
@@ -193,7 +260,7 @@ PlanResult DStarLite::plan() {
 }
 
 double DStarLite::bytesPerCell() const {
-  const double per_cell = sizeof(Cost) * 2 + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
+  const double per_cell = sizeof(Cost) * 2 + sizeof(std::uint32_t) + sizeof(std::uint8_t);
   return per_cell + static_cast<double>(heap_.capacity() * sizeof(Entry)) / grid_.size();
 }
 

@@ -76,8 +76,8 @@ TEST(BeliefMap, dangerFollowsKnownIntrudersWithinTheRadius) {
   EXPECT_NEAR(danger(25, 15), 0.5, 0.01);
   EXPECT_EQ(danger(31, 15), 0.0);
   const auto first = b.takeChanges();
-  for (auto i : first) {  // only cells within the radius changed
-    const int x = static_cast<int>(i % 60), y = static_cast<int>(i / 60);
+  for (const auto& ch : first) {  // only cells within the radius changed
+    const int x = static_cast<int>(ch.cell % 60), y = static_cast<int>(ch.cell / 60);
     EXPECT_LE((x - 20) * (x - 20) + (y - 15) * (y - 15), 100);
   }
   // The intruder moves 3 cells: only cells near the old or new position change.
@@ -85,8 +85,8 @@ TEST(BeliefMap, dangerFollowsKnownIntrudersWithinTheRadius) {
   b.update(2);
   const auto moved = b.takeChanges();
   EXPECT_FALSE(moved.empty());
-  for (auto i : moved) {
-    const int x = static_cast<int>(i % 60), y = static_cast<int>(i / 60);
+  for (const auto& ch : moved) {
+    const int x = static_cast<int>(ch.cell % 60), y = static_cast<int>(ch.cell / 60);
     EXPECT_TRUE((x - 20) * (x - 20) + (y - 15) * (y - 15) <= 100 || (x - 23) * (x - 23) + (y - 15) * (y - 15) <= 100);
   }
   EXPECT_NEAR(danger(23, 15), 1.0, 1e-9);

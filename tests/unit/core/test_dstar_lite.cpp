@@ -67,14 +67,23 @@ RC_GTEST_PROP(DStarLite, equalsDijkstraAfterEveryRepair, ()) {
     if (op < 6) {  // a burst of cell changes, clustered like a sensor disc
       const Cell c{*rc::gen::inRange(0, w), *rc::gen::inRange(0, h)};
       const int r = *rc::gen::inRange(0, 4);
+      const bool with_before = *rc::gen::arbitrary<bool>();  // both overloads: Fig. 4's edge update too
       std::vector<std::uint32_t> changed;
+      std::vector<CellChange> changes;
       for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx) {
           if (!grid.inside({c.x + dx, c.y + dy})) continue;
           const auto i = static_cast<std::uint32_t>(grid.index({c.x + dx, c.y + dy}));
-          if (grid.set(i, randomCell(*rc::gen::arbitrary<std::uint32_t>()))) changed.push_back(i);
+          const CellCost before = grid.get(i);
+          if (grid.set(i, randomCell(*rc::gen::arbitrary<std::uint32_t>()))) {
+            changed.push_back(i);
+            changes.push_back({i, before});
+          }
         }
-      planner.cellsChanged(changed);
+      if (with_before)
+        planner.cellsChanged(changes);
+      else
+        planner.cellsChanged(changed);
     } else if (op < 9) {  // the robot moves along its plan, or jumps
       const auto r = planner.plan();
       if (r.status == PlanStatus::OK && r.path.size() > 1 && op < 8) {
@@ -120,7 +129,7 @@ TEST(DStarLite, repairsPathWhenCellBecomesObstacle) {
   EXPECT_EQ(r.cost, dijkstraToGoal(grid, {19, 2})[grid.index({0, 2})]);
   for (const auto& c : r.path) EXPECT_FALSE(c.x == 10 && c.y < 4);
   grid.set(grid.index({10, 4}), CellCost{true});
-  p.cellsChanged({static_cast<std::uint32_t>(grid.index({10, 4}))});
+  p.cellsChanged(std::vector<std::uint32_t>{static_cast<std::uint32_t>(grid.index({10, 4}))});
   EXPECT_EQ(p.plan().status, PlanStatus::NO_PATH);
 }
 

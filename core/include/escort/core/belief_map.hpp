@@ -66,8 +66,9 @@ class BeliefMap {
   const CostGrid& costs() const { return costs_; }
   /// @brief Changes the weights (mid-mission changes are allowed).
   void setWeights(const CostWeights& w) { costs_.setWeights(w); }
-  /// @brief The cells whose CellCost changed since the last call, each once.
-  std::vector<std::uint32_t> takeChanges();
+  /// @brief The cells whose CellCost changed since the last call, each once, with the CellCost
+  /// each had before the first of those changes.
+  std::vector<CellChange> takeChanges();
 
   bool known(std::size_t i) const { return known_.at(i); }
   std::uint8_t terrain(std::size_t i) const { return terrain_.at(i); }
@@ -96,7 +97,7 @@ class BeliefMap {
   Grid<std::uint16_t> obstacles_near_;
   Grid<std::uint8_t> danger_;
   Grid<std::uint8_t> dirty_;
-  std::vector<std::uint32_t> changes_;
+  std::vector<CellChange> changes_;
   std::map<int, Known> intruders_;
   std::map<int, Cell> drawn_;  // intruder cells the danger layer currently shows
   std::vector<Cell> disc_;     // offsets within the inflation radius

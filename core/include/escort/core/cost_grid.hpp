@@ -55,6 +55,13 @@ struct CellCost {
   friend bool operator==(const CellCost&, const CellCost&) = default;
 };
 
+/// @brief A cell whose CellCost changed, with the value it had before: D* Lite then knows the old
+/// cost of each edge into the cell (Koenig & Likhachev's c_old) and repairs only what it must.
+struct CellChange {
+  std::uint32_t cell = 0;
+  CellCost before;
+};
+
 /// @brief The grid of CellCost and the weights: the only input of D* Lite, A* and Dijkstra.
 class CostGrid {
  public:
@@ -91,6 +98,15 @@ class CostGrid {
       c += gradient_table_[std::abs(static_cast<int>(height_.at(v)) - static_cast<int>(height_.at(u)))];
     return c < 1 ? 1 : c;
   }
+  /// @brief c(u, v) as it was when v's CellCost was @p before_v. Exact when the gradient term is
+  /// off (hasGradient() false): then a step's cost depends on the cell it enters only.
+  Cost edgeBefore(const CellCost& before_v, bool diagonal) const {
+    if (before_v.blocked) return kInfiniteCost;
+    const Cost c = cellTerm(before_v.off_street, before_v.danger, diagonal);
+    return c < 1 ? 1 : c;
+  }
+  /// @brief True when w_g != 0: a step's cost then also depends on the cell it leaves.
+  bool hasGradient() const { return has_gradient_; }
   /// @brief Consistent octile heuristic between two cells (see the file comment).
   Cost heuristic(Cell a, Cell b) const {
     const Cost dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
@@ -106,6 +122,7 @@ class CostGrid {
 
  private:
   void cacheCell(std::size_t i);
+  Cost cellTerm(bool off_street, std::uint8_t danger, bool diagonal) const;  // llround(1000 L a(v))
   static constexpr std::uint8_t kBlocked = 1, kOffStreet = 2, kKnown = 4;
   Grid<std::uint8_t> flags_, danger_, height_;
   std::vector<std::int32_t> cell_straight_, cell_diag_;  // llround(1000 L a(v))

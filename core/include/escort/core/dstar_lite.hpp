@@ -5,11 +5,14 @@
 ///
 /// The search runs from the goal, so that when the convoy moves only the key modifier km changes
 /// and when cells change only their neighbourhood is repaired. Keys are integer pairs: no
-/// floating-point tie can make a path look cheaper than it is. The priority queue is a binary
-/// heap with lazy removal: an entry is live while its stamp equals the cell's stamp.
+/// floating-point tie can make a path look cheaper than it is. The priority queue is an indexed
+/// binary heap (each cell knows its slot), so a cell is in it at most once and its key is updated
+/// or removed in place: no stale entries to pop or compact.
 ///
 /// Usage: construct once; each tick call moveStart() if the convoy moved, cellsChanged() with the
-/// cells whose CellCost changed, weightsChanged() when the weights did, then plan().
+/// cells whose CellCost changed (with their old CellCost when known: the edge update of Fig. 4,
+/// which recomputes a neighbour's rhs only when its best successor got dearer),
+/// weightsChanged() when the weights did, then plan().
 #include <cstdint>
 #include <vector>
 
@@ -27,6 +30,8 @@ class DStarLite {
   void moveStart(Cell start);
   /// @brief The CellCost of these cells (indices) changed since the last plan().
   void cellsChanged(const std::vector<std::uint32_t>& cells);
+  /// @brief The same, knowing each cell's CellCost before the change.
+  void cellsChanged(const std::vector<CellChange>& changes);
   /// @brief The weights changed: every edge cost may have, so the search restarts from scratch.
   void weightsChanged();
 
@@ -49,20 +54,20 @@ class DStarLite {
   struct Entry {
     Key key;
     std::uint32_t cell;
-    std::uint32_t stamp;
   };
-  struct Later {
-    bool operator()(const Entry& a, const Entry& b) const { return b.key < a.key; }
-  };
+  static constexpr std::uint32_t kNotQueued = 0xffffffffu;
 
   void reset();
   Key calculateKey(std::uint32_t s) const;
   void updateVertex(std::uint32_t u);
-  void push(std::uint32_t u, Key k);
-  void remove(std::uint32_t u) {
-    if (open_[u]) open_[u] = 0, --open_count_;
+  void push(std::uint32_t u, Key k);  // insert, or change the key in place
+  void remove(std::uint32_t u);
+  void siftUp(std::size_t i);
+  void siftDown(std::size_t i);
+  void place(std::size_t i, const Entry& e) {
+    heap_[i] = e;
+    pos_[e.cell] = static_cast<std::uint32_t>(i);
   }
-  bool topEntry(Entry& e);                    // drops stale entries; false when the queue is empty
   Cost bestSuccessor(std::uint32_t u) const;  // min over succ of c(u, s') + g(s')
   void computeShortestPath();
 
@@ -71,10 +76,8 @@ class DStarLite {
   std::uint32_t start_i_ = 0, goal_i_ = 0;
   Cost km_ = 0;
   std::vector<Cost> g_, rhs_;
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::uint8_t> open_;
+  std::vector<std::uint32_t> pos_;  // slot in heap_, or kNotQueued
   std::vector<Entry> heap_;
-  std::size_t open_count_ = 0;
   std::vector<std::uint32_t> touched_;  // scratch for cellsChanged
   std::vector<std::uint8_t> mark_;
   std::size_t expanded_ = 0;
