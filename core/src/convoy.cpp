@@ -91,7 +91,8 @@ ConvoyOutputs ConvoyBrain::step(const ConvoyInputs& in) {
   const auto t3 = SteadyClock::now();
   planner_->moveStart(here);
   planner_->cellsChanged(changes);
-  out.plan = planner_->plan();
+  // Moving v_convoy cells along the polyline of cell centres takes at most ceil(v_convoy) steps.
+  out.plan = planner_->plan(static_cast<std::size_t>(std::ceil(p_.v_convoy)) + 1);
   const auto t4 = SteadyClock::now();
   timing_ = {us(t0, t1), us(t1, t2), us(t2, t3), us(t3, t4)};
 

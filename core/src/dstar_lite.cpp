@@ -224,19 +224,25 @@ void DStarLite::cellsChanged(const std::vector<CellChange>& changes) {
 
 void DStarLite::weightsChanged() { reset(); }
 
-PlanResult DStarLite::plan() {
+PlanResult DStarLite::plan(std::size_t max_steps) {
+  expanded_ = 0;
+  if (!grid_.blocked(start_i_) && !grid_.blocked(goal_i_)) computeShortestPath();
+  auto r = currentPlan(max_steps);
+  r.expanded = expanded_;
+  return r;
+}
+
+PlanResult DStarLite::currentPlan(std::size_t max_steps) const {
   PlanResult r;
   if (grid_.blocked(start_i_)) return r.status = PlanStatus::START_BLOCKED, r;
   if (grid_.blocked(goal_i_)) return r.status = PlanStatus::GOAL_BLOCKED, r;
-  expanded_ = 0;
-  computeShortestPath();
-  r.expanded = expanded_;
   if (rhs_[start_i_] >= kInfiniteCost) return r;  // NO_PATH
   // Walk down the cost-to-goal: from s go to argmin c(s, s') + g(s').
   Cell s = start_;
   r.path.push_back(s);
   Cost total = 0;
-  for (std::size_t steps = 0; !(s == goal_) && steps < grid_.size(); ++steps) {
+  std::size_t steps = 0;
+  for (; !(s == goal_) && steps < grid_.size() && steps < max_steps; ++steps) {
     Cost best = kInfiniteCost, best_c = 0;
     Cell next = s;
     const auto si = grid_.index(s);
@@ -248,13 +254,17 @@ PlanResult DStarLite::plan() {
       const Cost c = grid_.edgeTo(si, ni, k >= 4);
       if (c < kInfiniteCost && c + g_[ni] < best) best = c + g_[ni], best_c = c, next = n;
     }
-    if (best >= kInfiniteCost) return PlanResult{PlanStatus::NO_PATH, kInfiniteCost, {}, r.expanded};
+    if (best >= kInfiniteCost) return PlanResult{PlanStatus::NO_PATH, kInfiniteCost, {}, 0};
     total += best_c;
     s = next;
     r.path.push_back(s);
   }
-  if (!(s == goal_)) return PlanResult{PlanStatus::NO_PATH, kInfiniteCost, {}, r.expanded};
   r.status = PlanStatus::OK;
+  if (steps == max_steps && !(s == goal_)) {  // a prefix: the whole path costs rhs(start)
+    r.cost = rhs_[start_i_];
+    return r;
+  }
+  if (!(s == goal_)) return PlanResult{PlanStatus::NO_PATH, kInfiniteCost, {}, 0};
   r.cost = total;
   return r;
 }

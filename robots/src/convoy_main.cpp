@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
         const auto out = brain.step(in);
         state = out.state;
         if (out.plan.cost != last_cost || k % 20 == 0) {
-          auto plan = escort::dds::toMsg(k, out.plan);
+          auto plan = escort::dds::toMsg(k, brain.fullPlan());
           plan_w->write(&plan);
           last_cost = out.plan.cost;
         }

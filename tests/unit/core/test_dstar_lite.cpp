@@ -43,6 +43,12 @@ void checkAgainstDijkstra(const CostGrid& grid, DStarLite& planner) {
   RC_ASSERT(r.path.back() == planner.goal());
   RC_ASSERT(pathCost(grid, r.path) == r.cost);  // connected, unblocked, and costs what it says
   for (std::size_t i = 1; i < r.path.size(); ++i) RC_ASSERT(!grid.blocked(grid.index(r.path[i])));
+  // What the convoy asks for: the first steps only, and the whole path's cost.
+  const auto prefix = planner.currentPlan(3);
+  RC_ASSERT(prefix.status == PlanStatus::OK);
+  RC_ASSERT(prefix.cost == r.cost);
+  RC_ASSERT(prefix.path.size() == std::min<std::size_t>(4, r.path.size()));
+  RC_ASSERT(std::equal(prefix.path.begin(), prefix.path.end(), r.path.begin()));
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ struct ConvoyInputs {
 /// @brief What the convoy publishes for tick k.
 struct ConvoyOutputs {
   RobotState state;
-  PlanResult plan;  ///< the repaired plan, from the convoy's cell before it moved
+  PlanResult plan;  ///< the repaired plan's first steps and whole cost, from the cell before the move
   std::size_t changed_cells = 0;
   bool arrived = false;
 };
@@ -46,6 +46,10 @@ class ConvoyBrain {
 
   /// @brief Fuses, replans and moves one tick.
   ConvoyOutputs step(const ConvoyInputs& in);
+
+  /// @brief The whole plan of the last step (walked on demand: publishing and pictures need it,
+  /// moving does not).
+  PlanResult fullPlan() const { return planner_->currentPlan(); }
 
   const Pose& pose() const { return pose_; }
   const BeliefMap& belief() const { return belief_; }

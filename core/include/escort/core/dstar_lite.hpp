@@ -14,6 +14,7 @@
 /// which recomputes a neighbour's rhs only when its best successor got dearer),
 /// weightsChanged() when the weights did, then plan().
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "escort/core/planner.hpp"
@@ -35,8 +36,14 @@ class DStarLite {
   /// @brief The weights changed: every edge cost may have, so the search restarts from scratch.
   void weightsChanged();
 
-  /// @brief Repairs the plan and returns the path from the current start (and its cost).
-  PlanResult plan();
+  /// @brief Repairs the plan and returns the path from the current start and its cost. With
+  /// @p max_steps the path holds only its first max_steps steps (what a robot needs to move; the
+  /// walk down a whole path costs as much as a small repair), and the cost is still the whole
+  /// path's, rhs(start).
+  PlanResult plan(std::size_t max_steps = SIZE_MAX);
+  /// @brief The path of the last repair, without repairing (the same as plan(max_steps) returned
+  /// when nothing changed since).
+  PlanResult currentPlan(std::size_t max_steps = SIZE_MAX) const;
 
   /// @brief g of a cell after plan(): its cost to the goal as far as the search knows.
   Cost costToGoal(Cell c) const { return std::min(g_[grid_.index(c)], rhs_[grid_.index(c)]); }

@@ -65,7 +65,8 @@ class MissionRunner {
   /// @brief The live scouts' states at the last tick.
   std::vector<RobotState> scoutStates() const;
   const std::vector<Pose>& convoyTrajectory() const { return trajectory_; }
-  const PlanResult& lastPlan() const { return last_plan_; }
+  /// @brief The convoy's whole plan of the last tick.
+  PlanResult lastPlan() const { return convoy_.fullPlan(); }
   const TickBreakdown& breakdown() const { return breakdown_; }
   const std::map<int, ScoutBrain>& scouts() const { return scouts_; }
   /// @brief The report (JSON text).
