@@ -51,8 +51,12 @@ void BeliefMap::refreshCell(std::size_t i) {
     c.danger = pess ? 255 : danger_.at(i);
   }
   c.blocked = obstacles_near_.at(i) > 0;
+  if (dirty_.at(i)) {  // already a change of this tick: its first "before" stands
+    costs_.set(i, c);
+    return;
+  }
   const CellCost before = costs_.get(i);
-  if (costs_.set(i, c) && !dirty_.at(i)) {
+  if (costs_.set(i, c)) {
     dirty_.at(i) = 1;
     changes_.push_back({static_cast<std::uint32_t>(i), before});
   }

@@ -202,13 +202,15 @@ void DStarLite::cellsChanged(const std::vector<CellChange>& changes) {
     const Cost gx = g_[x];
     if (gx >= kInfiniteCost) continue;
     const Cell cx = grid_.cellOf(x);
+    // Every edge into x costs the same from each straight (and each diagonal) neighbour.
+    const Cost new_cost[2] = {grid_.edgeTo(x, x, false), grid_.edgeTo(x, x, true)};
+    const Cost old_cost[2] = {grid_.edgeBefore(ch.before, false), grid_.edgeBefore(ch.before, true)};
     for (int k = 0; k < 8; ++k) {
       const Cell cn{cx.x + kNeighbourDx[k], cx.y + kNeighbourDy[k]};
       if (!grid_.inside(cn)) continue;
       const auto n = static_cast<std::uint32_t>(grid_.index(cn));
       if (n == goal_i_) continue;
-      const bool diagonal = k >= 4;
-      const Cost c_new = grid_.edgeTo(n, x, diagonal), c_old = grid_.edgeBefore(ch.before, diagonal);
+      const Cost c_new = new_cost[k >= 4], c_old = old_cost[k >= 4];
       if (c_new < c_old) {
         if (c_new + gx < rhs_[n]) {
           rhs_[n] = c_new + gx;

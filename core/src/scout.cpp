@@ -57,12 +57,15 @@ ScoutBrain::ScoutBrain(int id, Pose initial, const MissionParams& params, int w,
 void ScoutBrain::sense(const ScoutInputs& in, ScoutOutputs& out) {
   const auto& terrain = *in.terrain;
   const Cell here = cellAt(pose_.x, pose_.y);
-  for (auto i : sensor_.sense(terrain, here, p_.r_scout)) {
-    if (known_.at(i)) continue;
-    known_.at(i) = 1;
-    memory_.at(i) = terrain.at(i);
-    out.patch.cells.push_back(i);
-    out.patch.values.push_back(terrain.at(i));
+  if (!(here == sensed_from_)) {
+    sensed_from_ = here;
+    for (auto i : sensor_.sense(terrain, here, p_.r_scout)) {
+      if (known_.at(i)) continue;
+      known_.at(i) = 1;
+      memory_.at(i) = terrain.at(i);
+      out.patch.cells.push_back(i);
+      out.patch.values.push_back(terrain.at(i));
+    }
   }
   for (const auto& intr : *in.intruders) {
     if (std::hypot(intr.x - pose_.x, intr.y - pose_.y) > p_.r_scout_detect) continue;

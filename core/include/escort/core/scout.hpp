@@ -91,6 +91,7 @@ class ScoutBrain {
   MissionParams p_;
   ScoutControllers fz_;
   FootprintSensor sensor_;
+  Cell sensed_from_{-1, -1};  // the terrain is static: from the same cell nothing new is seen
   Grid<std::uint8_t> memory_, known_;
   Behaviour mode_ = Behaviour::NONE;
   bool ao_ = false;
