@@ -37,6 +37,19 @@ BeliefMap::BeliefMap(int width, int height, const BeliefParams& params)
   std::fill(dirty_.values().begin(), dirty_.values().end(), 0);
 }
 
+namespace {
+// H(v) in levels 0..127 of each terrain value (cost_grid.hpp), computed once.
+const std::array<std::uint8_t, 256>& heightLevels() {
+  static const auto table = [] {
+    std::array<std::uint8_t, 256> t{};
+    for (int v = 0; v < 256; ++v)
+      t[v] = static_cast<std::uint8_t>(std::lround(heightOf(static_cast<std::uint8_t>(v)) * 127.0));
+    return t;
+  }();
+  return table;
+}
+}  // namespace
+
 void BeliefMap::refreshCell(std::size_t i) {
   CellCost c;
   const bool pess = params_.unknown == UnknownPolicy::PESSIMISTIC;
@@ -44,7 +57,7 @@ void BeliefMap::refreshCell(std::size_t i) {
     const auto v = terrain_.at(i);
     c.known = true;
     c.off_street = traversabilityOf(v) == Traversability::OFF_STREET;
-    c.height = static_cast<std::uint8_t>(std::lround(heightOf(v) * 127.0));
+    c.height = heightLevels()[v];
     c.danger = danger_.at(i);
   } else {
     c.off_street = pess;
@@ -163,23 +176,26 @@ void BeliefMap::recomputeDanger(int x0, int y0, int x1, int y1) {
     cv::distanceTransform(src, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   }
   const double R2 = params_.danger_radius * params_.danger_radius;
+  auto level = [&](double dt) {
+    return static_cast<std::uint8_t>(std::lround(std::max(0.0, 1.0 - dt / params_.danger_radius) * 255.0));
+  };
+  // The direct method's level of each squared distance below R^2, computed once per radius
+  // (the same expressions as per cell, so the same values).
+  if (danger_levels_.empty() && R2 > 0) {
+    for (int d2 = 0; d2 < R2; ++d2) danger_levels_.push_back(level(std::sqrt(static_cast<float>(d2))));
+  }
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       std::uint8_t d = 0;
       if (!sources.empty()) {
-        double dt;
         if (direct) {
           int best = INT32_MAX;
           for (const auto& c : sources) best = std::min(best, (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y));
-          if (best >= R2)
-            dt = params_.danger_radius;
-          else
-            dt = static_cast<double>(std::sqrt(static_cast<float>(best)));
+          d = best < static_cast<int>(danger_levels_.size()) ? danger_levels_[static_cast<std::size_t>(best)]
+                                                             : level(params_.danger_radius);
         } else {
-          dt = dist.at<float>(y - wy0, x - wx0);
+          d = level(dist.at<float>(y - wy0, x - wx0));
         }
-        const double danger = std::max(0.0, 1.0 - dt / params_.danger_radius);
-        d = static_cast<std::uint8_t>(std::lround(danger * 255.0));
       }
       const auto i = danger_.index(x, y);
       if (danger_.at(i) != d) {

@@ -59,13 +59,13 @@ void ScoutBrain::sense(const ScoutInputs& in, ScoutOutputs& out) {
   const Cell here = cellAt(pose_.x, pose_.y);
   if (!(here == sensed_from_)) {
     sensed_from_ = here;
-    for (auto i : sensor_.sense(terrain, here, p_.r_scout)) {
-      if (known_.at(i)) continue;
+    sensor_.visit(terrain, here, p_.r_scout, [&](std::size_t i) {  // the memory de-duplicates
+      if (known_.at(i)) return;
       known_.at(i) = 1;
       memory_.at(i) = terrain.at(i);
-      out.patch.cells.push_back(i);
+      out.patch.cells.push_back(static_cast<std::uint32_t>(i));
       out.patch.values.push_back(terrain.at(i));
-    }
+    });
   }
   for (const auto& intr : *in.intruders) {
     if (std::hypot(intr.x - pose_.x, intr.y - pose_.y) > p_.r_scout_detect) continue;

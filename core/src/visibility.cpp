@@ -76,32 +76,13 @@ const std::vector<std::uint32_t>& FootprintSensor::sense(const Grid<std::uint8_t
     stamp_.fill(0);
     pass_ = 1;
   }
-  if (!cells.inside(center)) return seen_;
-  if (radius != ray_radius_) buildRays(radius);
-  auto add = [&](std::size_t i) {
+  visit(cells, center, radius, [&](std::size_t i) {
     auto& s = stamp_.at(i);
     if (s != pass_) {
       s = pass_;
       seen_.push_back(static_cast<std::uint32_t>(i));
     }
-  };
-  add(cells.index(center));
-  const int w = cells.width(), h = cells.height();
-  const bool interior = center.x - ray_radius_ >= 0 && center.y - ray_radius_ >= 0 && center.x + ray_radius_ < w &&
-                        center.y + ray_radius_ < h;
-  const std::uint8_t* data = cells.data();
-  const std::size_t base = cells.index(center);
-  for (std::size_t k = 0; k < rays_.size();) {
-    const auto& n = rays_[k];
-    const int x = center.x + n.dx, y = center.y + n.dy;
-    if (!interior && (x < 0 || y < 0 || x >= w || y >= h)) {  // off the map: the ray ends
-      k = n.skip;
-      continue;
-    }
-    const std::size_t i = base + static_cast<std::ptrdiff_t>(n.dy) * w + n.dx;
-    add(i);
-    k = isObstacle(data[i]) ? n.skip : k + 1;  // an obstacle is seen, what is behind it is not
-  }
+  });
   return seen_;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "escort/core/grid.hpp"
+#include "escort/core/terrain.hpp"
 
 namespace escort {
 
@@ -47,6 +48,35 @@ class FootprintSensor {
   FootprintSensor(int width, int height);
   /// @brief Cells seen from @p center within @p radius, as row-major indices, each once.
   const std::vector<std::uint32_t>& sense(const Grid<std::uint8_t>& cells, Cell center, double radius);
+  /// @brief Calls @p f(i) for each cell seen from @p center within @p radius, in the order sense()
+  /// lists them; a cell that several rays reach may come more than once (a caller with its own
+  /// "already known" mask needs no other de-duplication).
+  template <typename F>
+  void visit(const Grid<std::uint8_t>& cells, Cell center, double radius, F&& f) {
+    if (!cells.inside(center)) return;
+    if (radius != ray_radius_) buildRays(radius);
+    f(cells.index(center));
+    const int w = cells.width(), h = cells.height();
+    const bool interior = center.x - ray_radius_ >= 0 && center.y - ray_radius_ >= 0 &&
+                          center.x + ray_radius_ < w && center.y + ray_radius_ < h;
+    const std::uint8_t* data = cells.data();
+    const std::size_t base = cells.index(center);
+    const RayNode* rays = rays_.data();
+    const std::size_t n_rays = rays_.size();
+    for (std::size_t k = 0; k < n_rays;) {
+      const RayNode& n = rays[k];
+      if (!interior) {
+        const int x = center.x + n.dx, y = center.y + n.dy;
+        if (x < 0 || y < 0 || x >= w || y >= h) {  // off the map: the ray ends
+          k = n.skip;
+          continue;
+        }
+      }
+      const std::size_t i = base + static_cast<std::ptrdiff_t>(n.dy) * w + n.dx;
+      f(i);
+      k = isObstacle(data[i]) ? n.skip : k + 1;  // an obstacle is seen, what is behind it is not
+    }
+  }
 
  private:
   struct RayNode {
