@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "escort/core/error.hpp"
@@ -188,3 +192,33 @@ TEST(Fuzzy, controllersHaveTheDesignedSigns) {
 }
 
 TEST(Fuzzy, badRuleBaseIsAConfigError) { EXPECT_THROW(FuzzyController("/nonexistent/rules.fll"), ConfigError); }
+
+RC_GTEST_PROP(Fuzzy, flatEvaluatorEqualsTheEngineBitForBit, ()) {
+  static const std::vector<FuzzyController> controllers = [] {
+    std::vector<FuzzyController> v;
+    for (const char* f : {"scout_speed.fll", "scout_turn_cf.fll", "scout_turn_mc.fll"})
+      v.emplace_back(fuzzyRuleDir() + "/" + f);
+    return v;
+  }();
+  const double a = *rc::gen::inRange(-150000, 150001) / 100000.0, b = *rc::gen::inRange(-150000, 150001) / 100000.0;
+  for (const auto& c : controllers) {
+    RC_ASSERT(c.flat());
+    RC_ASSERT(c(a, b) == c.viaEngine(a, b));
+  }
+}
+
+TEST(Fuzzy, otherRuleBasesRunThroughTheEngine) {
+  // A Minimum conjunction is outside the flat evaluator's shape: the engine evaluates it.
+  std::ifstream in(fuzzyRuleDir() + "/scout_speed.fll");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("AlgebraicProduct");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("AlgebraicProduct").size(), "Minimum");
+  const auto path = std::filesystem::temp_directory_path() / "escort-test-minimum.fll";
+  std::ofstream(path) << text;
+  const FuzzyController c(path.string());
+  EXPECT_FALSE(c.flat());
+  EXPECT_EQ(c(0.4, -0.2), c.viaEngine(0.4, -0.2));
+  EXPECT_GT(c(0.8, 0.0), 0.3);
+  std::filesystem::remove(path);
+}

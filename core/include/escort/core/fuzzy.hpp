@@ -3,13 +3,23 @@
 /// @brief A two-input, one-output Takagi-Sugeno controller (paper IV.B.2) loaded with fuzzylite
 /// from an FLL rule-base file, so that a user can retune it without recompiling.
 ///
+/// fuzzylite parses and validates the rule base. A base of the usual Takagi-Sugeno shape (two
+/// inputs of triangles, constant outputs, rules "if a is X and b is Y then out is Z [with w]",
+/// AlgebraicProduct conjunction, weighted-average defuzzifier) is then evaluated by a flat loop over
+/// its rules: the same arithmetic in the same order as fl::Engine::process(), which walks an
+/// expression tree of virtual calls and costs about 25 000 instructions an evaluation. The flat
+/// form is checked against the engine on a grid of inputs when loaded; any other rule base, or one
+/// that fails the check, runs through the engine.
+///
 /// escort's rule bases live in config/fuzzy/ (written by scripts/make_rulebases.py, which
 /// documents the tables): scout_speed.fll, scout_turn_cf.fll, scout_turn_mc.fll.
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace fl {
 class Engine;
+class Term;
 class InputVariable;
 class OutputVariable;
 }  // namespace fl
@@ -31,9 +41,22 @@ class FuzzyController {
 
   /// @brief Output for inputs @p a and @p b (each clamped to [-1, 1]); 0 when no rule fires.
   double operator()(double a, double b) const;
+  /// @brief The same through fl::Engine::process() (the reference of the flat evaluator).
+  double viaEngine(double a, double b) const;
+  /// @brief True when the flat evaluator is in use.
+  bool flat() const { return !rules_.empty(); }
 
  private:
+  struct Rule {
+    int a_term, b_term;  // index into a_terms_ / b_terms_
+    double weight, out;  // rule weight, constant output
+  };
+  bool compile();
+
   std::unique_ptr<fl::Engine> engine_;
+  std::vector<const fl::Term*> a_terms_, b_terms_;
+  std::vector<Rule> rules_;
+  double out_default_ = 0;
   fl::InputVariable* a_ = nullptr;
   fl::InputVariable* b_ = nullptr;
   fl::OutputVariable* out_ = nullptr;
