@@ -17,19 +17,15 @@
 #include <string>
 #include <vector>
 
-namespace fl {
-class Engine;
-class Term;
-class InputVariable;
-class OutputVariable;
-}  // namespace fl
-
 namespace escort {
 
 /// @brief Directory of the rule bases: $ESCORT_FUZZY_DIR, else the installed config/fuzzy.
 std::string fuzzyRuleDir();
 
 /// @brief One Takagi-Sugeno engine with inputs and output in [-1, 1].
+///
+/// A rule base is parsed, checked and compiled once per process (controllers of the same file
+/// share it); each controller that needs the engine itself works on its own copy.
 class FuzzyController {
  public:
   /// @brief Loads @p file (an FLL engine with exactly two inputs and one output).
@@ -44,22 +40,14 @@ class FuzzyController {
   /// @brief The same through fl::Engine::process() (the reference of the flat evaluator).
   double viaEngine(double a, double b) const;
   /// @brief True when the flat evaluator is in use.
-  bool flat() const { return !rules_.empty(); }
+  bool flat() const;
+
+  struct RuleBase;  // the parsed engine and its flat form (fuzzy.cpp)
 
  private:
-  struct Rule {
-    int a_term, b_term;  // index into a_terms_ / b_terms_
-    double weight, out;  // rule weight, constant output
-  };
-  bool compile();
-
-  std::unique_ptr<fl::Engine> engine_;
-  std::vector<const fl::Term*> a_terms_, b_terms_;
-  std::vector<Rule> rules_;
-  double out_default_ = 0;
-  fl::InputVariable* a_ = nullptr;
-  fl::InputVariable* b_ = nullptr;
-  fl::OutputVariable* out_ = nullptr;
+  std::shared_ptr<const RuleBase> base_;
+  struct Own;  // this controller's copy of the engine, made on first use
+  mutable std::unique_ptr<Own> own_;
 };
 
 }  // namespace escort
