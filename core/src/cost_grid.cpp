@@ -24,8 +24,8 @@ Cost CostGrid::cellTerm(bool off_street, std::uint8_t danger, bool diagonal) con
 
 void CostGrid::cacheCell(std::size_t i) {
   const bool off = flags_.at(i) & kOffStreet;
-  cell_straight_[i] = static_cast<std::int32_t>(cellTerm(off, danger_.at(i), false));
-  cell_diag_[i] = static_cast<std::int32_t>(cellTerm(off, danger_.at(i), true));
+  cell_straight_[i] = term_table_[0][off][danger_.at(i)];
+  cell_diag_[i] = term_table_[1][off][danger_.at(i)];
 }
 
 bool CostGrid::set(std::size_t i, const CellCost& c) {
@@ -51,6 +51,11 @@ void CostGrid::setWeights(const CostWeights& w) {
   h_diag_ = std::llround(1000.0 * (1.4142135623730951 * w.distance));
   has_gradient_ = w.gradient != 0;
   for (int d = 0; d < 128; ++d) gradient_table_[d] = std::llround(1000.0 * w.gradient * d);
+  for (int diag = 0; diag < 2; ++diag)
+    for (int off = 0; off < 2; ++off)
+      for (int danger = 0; danger < 256; ++danger)
+        term_table_[diag][off][danger] =
+            static_cast<std::int32_t>(cellTerm(off != 0, static_cast<std::uint8_t>(danger), diag != 0));
   for (std::size_t i = 0; i < flags_.size(); ++i) cacheCell(i);
 }
 

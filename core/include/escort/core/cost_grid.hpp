@@ -102,7 +102,7 @@ class CostGrid {
   /// off (hasGradient() false): then a step's cost depends on the cell it enters only.
   Cost edgeBefore(const CellCost& before_v, bool diagonal) const {
     if (before_v.blocked) return kInfiniteCost;
-    const Cost c = cellTerm(before_v.off_street, before_v.danger, diagonal);
+    const Cost c = term_table_[diagonal][before_v.off_street][before_v.danger];
     return c < 1 ? 1 : c;
   }
   /// @brief True when w_g != 0: a step's cost then also depends on the cell it leaves.
@@ -127,6 +127,8 @@ class CostGrid {
   Grid<std::uint8_t> flags_, danger_, height_;
   std::vector<std::int32_t> cell_straight_, cell_diag_;  // llround(1000 L a(v))
   std::array<Cost, 128> gradient_table_{};               // llround(1000 w_g dH)
+  // cellTerm() of every (diagonal, off_street, danger): a CellCost has only 2 x 256 cell terms.
+  std::array<std::array<std::array<std::int32_t, 256>, 2>, 2> term_table_{};
   bool has_gradient_ = false;
   CostWeights weights_;
   Cost h_straight_ = 1000, h_diag_ = 1414;
