@@ -75,6 +75,19 @@ void BeliefMap::refreshCell(std::size_t i) {
   }
 }
 
+void BeliefMap::refreshDanger(std::size_t i) {
+  if (!known_.at(i) && params_.unknown == UnknownPolicy::PESSIMISTIC) return;  // unknown: full danger anyway
+  if (dirty_.at(i)) {
+    costs_.setDanger(i, danger_.at(i));
+    return;
+  }
+  const CellCost before = costs_.get(i);
+  if (costs_.setDanger(i, danger_.at(i))) {
+    dirty_.at(i) = 1;
+    changes_.push_back({static_cast<std::uint32_t>(i), before});
+  }
+}
+
 void BeliefMap::addObstacle(Cell c, int delta) {
   for (const auto& d : disc_) {
     const Cell n{c.x + d.x, c.y + d.y};
@@ -200,7 +213,7 @@ void BeliefMap::recomputeDanger(int x0, int y0, int x1, int y1) {
       const auto i = danger_.index(x, y);
       if (danger_.at(i) != d) {
         danger_.at(i) = d;
-        refreshCell(i);
+        refreshDanger(i);
       }
     }
 }

@@ -89,6 +89,7 @@ class BeliefMap {
 
  private:
   void refreshCell(std::size_t i);
+  void refreshDanger(std::size_t i);  // refreshCell() when only danger_ changed
   void addObstacle(Cell c, int delta);
   void recomputeDanger(int x0, int y0, int x1, int y1);
 

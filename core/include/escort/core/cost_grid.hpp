@@ -76,6 +76,13 @@ class CostGrid {
   /// @brief Sets a cell; returns true when anything changed.
   bool set(std::size_t i, const CellCost& c);
   CellCost get(std::size_t i) const;
+  /// @brief Sets only D(v) of a cell; returns true when it changed.
+  bool setDanger(std::size_t i, std::uint8_t danger) {
+    if (danger_.at(i) == danger) return false;
+    danger_.at(i) = danger;
+    cacheCell(i);
+    return true;
+  }
   bool blocked(std::size_t i) const { return flags_.at(i) & kBlocked; }
 
   const CostWeights& weights() const { return weights_; }
