@@ -29,10 +29,9 @@ BeliefMap::BeliefMap(int width, int height, const BeliefParams& params)
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx)
       if (dx * dx + dy * dy <= r * r) disc_.push_back({dx, dy});
-  for (std::size_t i = 0; i < costs_.size(); ++i) {
-    costs_.set(i, {});
-    refreshCell(i);
-  }
+  // A new CostGrid holds CellCost{} everywhere: what an unknown cell is to the optimist.
+  if (params_.unknown != UnknownPolicy::OPTIMISTIC)
+    for (std::size_t i = 0; i < costs_.size(); ++i) refreshCell(i);
   changes_.clear();
   std::fill(dirty_.values().begin(), dirty_.values().end(), 0);
 }

@@ -183,8 +183,11 @@ TerrainMap generateMap(const MapGeneratorParams& prm) {
   map.cells = Grid<std::uint8_t>(prm.width, prm.height, 0);
   for (int y = 0; y < L; ++y)
     for (int x = 0; x < A; ++x) {
-      const double h = noise.fractal(x / prm.noise_scale, y / prm.noise_scale);
-      const std::uint8_t v = obstacle(x, y) ? kObstacle : (street(x, y) ? encodeStreet(h) : encodeOffStreet(h));
+      std::uint8_t v = kObstacle;  // an obstacle has no height
+      if (!obstacle(x, y)) {
+        const double h = noise.fractal(x / prm.noise_scale, y / prm.noise_scale);
+        v = street(x, y) ? encodeStreet(h) : encodeOffStreet(h);
+      }
       if (tall)
         map.cells(x, y) = v;
       else

@@ -17,7 +17,6 @@ bool lineOfSight(const Grid<std::uint8_t>& cells, Cell from, Cell to) {
   return clear;
 }
 
-FootprintSensor::FootprintSensor(int width, int height) : stamp_(width, height, 0) {}
 
 void FootprintSensor::buildRays(double radius) {
   // Insert every ray (clipped to the disc) into a trie keyed by offset, then flatten it
@@ -72,6 +71,7 @@ void FootprintSensor::buildRays(double radius) {
 
 const std::vector<std::uint32_t>& FootprintSensor::sense(const Grid<std::uint8_t>& cells, Cell center, double radius) {
   seen_.clear();
+  if (stamp_.size() == 0) stamp_ = Grid<std::uint32_t>(width_, height_, 0);
   if (++pass_ == 0) {  // wrapped: forget every old stamp
     stamp_.fill(0);
     pass_ = 1;

@@ -45,7 +45,7 @@ bool lineOfSight(const Grid<std::uint8_t>& cells, Cell from, Cell to);
 class FootprintSensor {
  public:
   /// @brief Sensor for maps of @p width x @p height cells.
-  FootprintSensor(int width, int height);
+  FootprintSensor(int width, int height) : width_(width), height_(height) {}
   /// @brief Cells seen from @p center within @p radius, as row-major indices, each once.
   const std::vector<std::uint32_t>& sense(const Grid<std::uint8_t>& cells, Cell center, double radius);
   /// @brief Calls @p f(i) for each cell seen from @p center within @p radius, in the order sense()
@@ -85,7 +85,8 @@ class FootprintSensor {
   };
   void buildRays(double radius);
 
-  Grid<std::uint32_t> stamp_;  // cell was added during pass number stamp_
+  int width_, height_;
+  Grid<std::uint32_t> stamp_;  // cell was added during pass number stamp_ (allocated by sense(): visit() needs none)
   std::uint32_t pass_ = 0;
   std::vector<std::uint32_t> seen_;
   double ray_radius_ = -1;
