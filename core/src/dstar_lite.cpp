@@ -11,6 +11,14 @@ DStarLite::DStarLite(const CostGrid& grid, Cell start, Cell goal)
   g_.assign(grid_.size(), kInfiniteCost);
   rhs_.assign(grid_.size(), kInfiniteCost);
   pos_.assign(grid_.size(), kNotQueued);
+  const int w = grid_.width(), h = grid_.height();
+  border_.assign(grid_.size(), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (x == 0 || y == 0 || x == w - 1 || y == h - 1) border_[grid_.index({x, y})] = 1;
+  for (int k = 0; k < 8; ++k) offset_[k] = static_cast<std::int64_t>(kNeighbourDy[k]) * w + kNeighbourDx[k];
+  // floor(u * m / 2^37) = floor(u / w) when u * (m w - 2^37) < 2^37: true for u < 2^24, w < 2^13.
+  if (grid_.size() < (1u << 24) && w < (1 << 13)) magic_ = ((std::uint64_t{1} << 37) + w - 1) / w;
   mark_.assign(grid_.size(), 0);
   reset();
 }
@@ -29,7 +37,7 @@ void DStarLite::reset() {  // Initialize() of Fig. 4
 DStarLite::Key DStarLite::calculateKey(std::uint32_t s) const {
   const Cost m = std::min(g_[s], rhs_[s]);
   if (m >= kInfiniteCost) return {kInfiniteCost, kInfiniteCost};
-  return {m + grid_.heuristic(start_, grid_.cellOf(s)) + km_, m};
+  return {m + grid_.heuristic(start_, cellOf(s)) + km_, m};
 }
 
 void DStarLite::siftUp(std::size_t i) {
@@ -95,16 +103,12 @@ void DStarLite::updateVertex(std::uint32_t u) {
 }
 
 Cost DStarLite::bestSuccessor(std::uint32_t u) const {
-  const Cell cu = grid_.cellOf(u);
   Cost best = kInfiniteCost;
-  for (int k = 0; k < 8; ++k) {
-    const Cell cv{cu.x + kNeighbourDx[k], cu.y + kNeighbourDy[k]};
-    if (!grid_.inside(cv)) continue;
-    const auto v = grid_.index(cv);
-    if (g_[v] >= kInfiniteCost) continue;
+  forNeighbours(u, [&](int k, std::uint32_t v) {
+    if (g_[v] >= kInfiniteCost) return;
     const Cost c = grid_.edgeTo(u, v, k >= 4);
     if (c < kInfiniteCost) best = std::min(best, c + g_[v]);
-  }
+  });
   return best;
 }
 
@@ -119,32 +123,22 @@ void DStarLite::computeShortestPath() {
     } else if (g_[u] > rhs_[u]) {
       g_[u] = rhs_[u];
       remove(u);
-      const Cell cu = grid_.cellOf(u);
-      for (int k = 0; k < 8; ++k) {  // predecessors s of u: rhs(s) = min(rhs(s), c(s, u) + g(u))
-        const Cell cs{cu.x + kNeighbourDx[k], cu.y + kNeighbourDy[k]};
-        if (!grid_.inside(cs)) continue;
-        const auto s = static_cast<std::uint32_t>(grid_.index(cs));
-        if (s == goal_i_) continue;
+      forNeighbours(u, [&](int k, std::uint32_t s) {  // predecessors s of u: rhs(s) = min(rhs(s), c(s, u) + g(u))
+        if (s == goal_i_) return;
         const Cost c = grid_.edgeTo(s, u, k >= 4);
         if (c < kInfiniteCost && c + g_[u] < rhs_[s]) {
           rhs_[s] = c + g_[u];
           updateVertex(s);
         }
-      }
+      });
     } else {
       const Cost g_old = g_[u];
       g_[u] = kInfiniteCost;
-      const Cell cu = grid_.cellOf(u);
       auto repair = [&](std::uint32_t s, Cost c_su) {
         if (s != goal_i_ && (s == u || (c_su < kInfiniteCost && rhs_[s] == c_su + g_old))) rhs_[s] = bestSuccessor(s);
         updateVertex(s);
       };
-      for (int k = 0; k < 8; ++k) {
-        const Cell cs{cu.x + kNeighbourDx[k], cu.y + kNeighbourDy[k]};
-        if (!grid_.inside(cs)) continue;
-        const auto s = static_cast<std::uint32_t>(grid_.index(cs));
-        repair(s, grid_.edgeTo(s, u, k >= 4));
-      }
+      forNeighbours(u, [&](int k, std::uint32_t s) { repair(s, grid_.edgeTo(s, u, k >= 4)); });
       repair(u, 0);
     }
   }
@@ -170,11 +164,7 @@ void DStarLite::cellsChanged(const std::vector<std::uint32_t>& cells) {
   for (auto x : cells) {
     touch(x);
     if (g_[x] >= kInfiniteCost) continue;
-    const Cell cx = grid_.cellOf(x);
-    for (int k = 0; k < 8; ++k) {
-      const Cell cn{cx.x + kNeighbourDx[k], cx.y + kNeighbourDy[k]};
-      if (grid_.inside(cn)) touch(static_cast<std::uint32_t>(grid_.index(cn)));
-    }
+    forNeighbours(x, [&](int, std::uint32_t n) { touch(n); });
   }
   for (auto u : touched_) {
     mark_[u] = 0;
@@ -201,15 +191,11 @@ void DStarLite::cellsChanged(const std::vector<CellChange>& changes) {
     const std::uint32_t x = ch.cell;
     const Cost gx = g_[x];
     if (gx >= kInfiniteCost) continue;
-    const Cell cx = grid_.cellOf(x);
     // Every edge into x costs the same from each straight (and each diagonal) neighbour.
     const Cost new_cost[2] = {grid_.edgeTo(x, x, false), grid_.edgeTo(x, x, true)};
     const Cost old_cost[2] = {grid_.edgeBefore(ch.before, false), grid_.edgeBefore(ch.before, true)};
-    for (int k = 0; k < 8; ++k) {
-      const Cell cn{cx.x + kNeighbourDx[k], cx.y + kNeighbourDy[k]};
-      if (!grid_.inside(cn)) continue;
-      const auto n = static_cast<std::uint32_t>(grid_.index(cn));
-      if (n == goal_i_) continue;
+    forNeighbours(x, [&](int k, std::uint32_t n) {
+      if (n == goal_i_) return;
       const Cost c_new = new_cost[k >= 4], c_old = old_cost[k >= 4];
       if (c_new < c_old) {
         if (c_new + gx < rhs_[n]) {
@@ -220,7 +206,7 @@ void DStarLite::cellsChanged(const std::vector<CellChange>& changes) {
         rhs_[n] = bestSuccessor(n);
         updateVertex(n);
       }
-    }
+    });
   }
 }
 
@@ -272,7 +258,7 @@ PlanResult DStarLite::currentPlan(std::size_t max_steps) const {
 }
 
 double DStarLite::bytesPerCell() const {
-  const double per_cell = sizeof(Cost) * 2 + sizeof(std::uint32_t) + sizeof(std::uint8_t);
+  const double per_cell = sizeof(Cost) * 2 + sizeof(std::uint32_t) + 2 * sizeof(std::uint8_t);
   return per_cell + static_cast<double>(heap_.capacity() * sizeof(Entry)) / grid_.size();
 }
 

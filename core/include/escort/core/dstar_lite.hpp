@@ -76,6 +76,25 @@ class DStarLite {
     pos_[e.cell] = static_cast<std::uint32_t>(i);
   }
   Cost bestSuccessor(std::uint32_t u) const;  // min over succ of c(u, s') + g(s')
+  // f(k, v) for each neighbour v of u inside the map, in the order of kNeighbourDx/Dy. Cells off
+  // the border (nearly all) use index offsets: no division, no bounds test.
+  template <typename F>
+  void forNeighbours(std::uint32_t u, F&& f) const {
+    if (!border_[u]) {
+      for (int k = 0; k < 8; ++k) f(k, static_cast<std::uint32_t>(static_cast<std::int64_t>(u) + offset_[k]));
+      return;
+    }
+    const Cell cu = grid_.cellOf(u);
+    for (int k = 0; k < 8; ++k) {
+      const Cell c{cu.x + kNeighbourDx[k], cu.y + kNeighbourDy[k]};
+      if (grid_.inside(c)) f(k, static_cast<std::uint32_t>(grid_.index(c)));
+    }
+  }
+  Cell cellOf(std::uint32_t u) const {  // grid_.cellOf without a hardware division
+    const std::uint32_t w = static_cast<std::uint32_t>(grid_.width());
+    const std::uint32_t y = magic_ ? static_cast<std::uint32_t>((u * magic_) >> 37) : u / w;
+    return {static_cast<int>(u - y * w), static_cast<int>(y)};
+  }
   void computeShortestPath();
 
   const CostGrid& grid_;
@@ -84,6 +103,9 @@ class DStarLite {
   Cost km_ = 0;
   std::vector<Cost> g_, rhs_;
   std::vector<std::uint32_t> pos_;  // slot in heap_, or kNotQueued
+  std::vector<std::uint8_t> border_;  // 1 on the map's border rows and columns
+  std::int64_t offset_[8] = {};       // index offset of neighbour k
+  std::uint64_t magic_ = 0;           // ceil(2^37 / width): exact division for < 2^24 cells, width < 2^13
   std::vector<Entry> heap_;
   std::vector<std::uint32_t> touched_;  // scratch for cellsChanged
   std::vector<std::uint8_t> mark_;
