@@ -43,9 +43,13 @@ struct Perlin {
         return -y;
     }
   }
+  // floor() of a coordinate, which is never negative here: a truncation, the same value without
+  // a libm call (four octaves for each of the map's cells).
+  static double floorNonNegative(double v) { return v >= 0 ? static_cast<double>(static_cast<long long>(v)) : std::floor(v); }
   double noise(double x, double y) const {  // about [-1, 1]
-    const int xi = static_cast<int>(std::floor(x)) & 255, yi = static_cast<int>(std::floor(y)) & 255;
-    const double xf = x - std::floor(x), yf = y - std::floor(y);
+    const double fx = floorNonNegative(x), fy = floorNonNegative(y);
+    const int xi = static_cast<int>(fx) & 255, yi = static_cast<int>(fy) & 255;
+    const double xf = x - fx, yf = y - fy;
     const double u = fade(xf), v = fade(yf);
     const int aa = p[p[xi] + yi], ab = p[p[xi] + yi + 1], ba = p[p[xi + 1] + yi], bb = p[p[xi + 1] + yi + 1];
     const double x1 = std::lerp(grad(aa, xf, yf), grad(ba, xf - 1, yf), u);
