@@ -67,6 +67,7 @@ void FootprintSensor::buildRays(double radius) {
     }
   }
   ray_radius_ = radius;
+  ray_width_ = -1;
 }
 
 const std::vector<std::uint32_t>& FootprintSensor::sense(const Grid<std::uint8_t>& cells, Cell center, double radius) {

@@ -63,18 +63,31 @@ class FootprintSensor {
     const std::size_t base = cells.index(center);
     const RayNode* rays = rays_.data();
     const std::size_t n_rays = rays_.size();
+    if (ray_width_ != w) {  // index offsets of the nodes for this map width
+      ray_offset_.resize(n_rays);
+      for (std::size_t k = 0; k < n_rays; ++k)
+        ray_offset_[k] = static_cast<std::int32_t>(rays[k].dy) * w + rays[k].dx;
+      ray_width_ = w;
+    }
+    const std::int32_t* offset = ray_offset_.data();
+    if (interior) {  // the common case: no bounds to test
+      for (std::size_t k = 0; k < n_rays;) {
+        const std::size_t i = base + static_cast<std::ptrdiff_t>(offset[k]);
+        f(i);
+        k = isObstacle(data[i]) ? rays[k].skip : k + 1;  // an obstacle is seen, what is behind it is not
+      }
+      return;
+    }
     for (std::size_t k = 0; k < n_rays;) {
       const RayNode& n = rays[k];
-      if (!interior) {
-        const int x = center.x + n.dx, y = center.y + n.dy;
-        if (x < 0 || y < 0 || x >= w || y >= h) {  // off the map: the ray ends
-          k = n.skip;
-          continue;
-        }
+      const int x = center.x + n.dx, y = center.y + n.dy;
+      if (x < 0 || y < 0 || x >= w || y >= h) {  // off the map: the ray ends
+        k = n.skip;
+        continue;
       }
-      const std::size_t i = base + static_cast<std::ptrdiff_t>(n.dy) * w + n.dx;
+      const std::size_t i = base + static_cast<std::ptrdiff_t>(offset[k]);
       f(i);
-      k = isObstacle(data[i]) ? n.skip : k + 1;  // an obstacle is seen, what is behind it is not
+      k = isObstacle(data[i]) ? n.skip : k + 1;
     }
   }
 
@@ -91,6 +104,8 @@ class FootprintSensor {
   std::vector<std::uint32_t> seen_;
   double ray_radius_ = -1;
   std::vector<RayNode> rays_;
+  std::vector<std::int32_t> ray_offset_;  // dy * width + dx of each node, for ray_width_
+  int ray_width_ = -1;
 };
 
 }  // namespace escort
