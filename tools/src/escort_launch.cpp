@@ -298,7 +298,12 @@ int main(int argc, char** argv) {
     // The world has ended (or we were stopped): the robots follow its last clock; then make sure.
     auto stop_all = [&](int sig, std::chrono::milliseconds grace) {
       for (auto& c : children)
-        if (c.running) ::kill(c.pid, sig);
+        if (c.running) {
+          if (sig != 0 && !escort::dds::stopRequested())  // a process that outlives its mission is a defect: say so
+            std::fprintf(stderr, "escort-launch: %s (pid %d) has not exited; sending %s (its log: %s)\n",
+                         c.name.c_str(), c.pid, sig == SIGTERM ? "SIGTERM" : "SIGKILL", c.log.c_str());
+          ::kill(c.pid, sig);
+        }
       const auto until = SteadyClock::now() + grace;
       while (SteadyClock::now() < until) {
         bool any = false;
