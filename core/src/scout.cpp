@@ -52,7 +52,8 @@ double formationAngle(int self_id, double cx, double cy, const std::vector<Robot
 }
 
 ScoutBrain::ScoutBrain(int id, Pose initial, const MissionParams& params, int w, int h, ScoutControllers c)
-    : id_(id), pose_(initial), p_(params), fz_(std::move(c)), sensor_(w, h), memory_(w, h, 0), known_(w, h, 0) {}
+    : id_(id), pose_(initial), p_(params), fz_(std::move(c)), sensor_(w, h), memory_(w, h, 0), known_(w, h, 0),
+      known_bits_((static_cast<std::size_t>(w) * h + 63) / 64, 0) {}
 
 void ScoutBrain::sense(const ScoutInputs& in, ScoutOutputs& out) {
   const auto& terrain = *in.terrain;
@@ -60,7 +61,10 @@ void ScoutBrain::sense(const ScoutInputs& in, ScoutOutputs& out) {
   if (!(here == sensed_from_)) {
     sensed_from_ = here;
     sensor_.visit(terrain, here, p_.r_scout, [&](std::size_t i) {  // the memory de-duplicates
-      if (known_.at(i)) return;
+      std::uint64_t& word = known_bits_[i >> 6];
+      const std::uint64_t bit = std::uint64_t{1} << (i & 63);
+      if (word & bit) return;
+      word |= bit;
       known_.at(i) = 1;
       memory_.at(i) = terrain.at(i);
       out.patch.cells.push_back(static_cast<std::uint32_t>(i));

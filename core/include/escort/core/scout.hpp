@@ -93,6 +93,9 @@ class ScoutBrain {
   FootprintSensor sensor_;
   Cell sensed_from_{-1, -1};  // the terrain is static: from the same cell nothing new is seen
   Grid<std::uint8_t> memory_, known_;
+  // known_ as bits, for sensing: 1/8 of the bytes, so a scout's whole map stays in the L2 cache
+  // while it scans its footprint of thousands of cells (most of them known).
+  std::vector<std::uint64_t> known_bits_;
   Behaviour mode_ = Behaviour::NONE;
   bool ao_ = false;
   int ao_clear_ticks_ = 0;
