@@ -67,10 +67,10 @@ void BeliefMap::refreshCell(std::size_t i) {
     costs_.set(i, c);
     return;
   }
-  const CellCost before = costs_.get(i);
+  const CellChange before = costs_.changeOf(i);
   if (costs_.set(i, c)) {
     dirty_.at(i) = 1;
-    changes_.push_back({static_cast<std::uint32_t>(i), before});
+    changes_.push_back(before);
   }
 }
 
@@ -80,10 +80,10 @@ void BeliefMap::refreshDanger(std::size_t i) {
     costs_.setDanger(i, danger_.at(i));
     return;
   }
-  const CellCost before = costs_.get(i);
+  const CellChange before = costs_.changeOf(i);
   if (costs_.setDanger(i, danger_.at(i))) {
     dirty_.at(i) = 1;
-    changes_.push_back({static_cast<std::uint32_t>(i), before});
+    changes_.push_back(before);
   }
 }
 

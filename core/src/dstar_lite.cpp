@@ -193,7 +193,7 @@ void DStarLite::cellsChanged(const std::vector<CellChange>& changes) {
     if (gx >= kInfiniteCost) continue;
     // Every edge into x costs the same from each straight (and each diagonal) neighbour.
     const Cost new_cost[2] = {grid_.edgeTo(x, x, false), grid_.edgeTo(x, x, true)};
-    const Cost old_cost[2] = {grid_.edgeBefore(ch.before, false), grid_.edgeBefore(ch.before, true)};
+    const Cost old_cost[2] = {grid_.edgeBefore(ch, false), grid_.edgeBefore(ch, true)};
     forNeighbours(x, [&](int k, std::uint32_t n) {
       if (n == goal_i_) return;
       const Cost c_new = new_cost[k >= 4], c_old = old_cost[k >= 4];

@@ -80,10 +80,10 @@ RC_GTEST_PROP(DStarLite, equalsDijkstraAfterEveryRepair, ()) {
         for (int dx = -r; dx <= r; ++dx) {
           if (!grid.inside({c.x + dx, c.y + dy})) continue;
           const auto i = static_cast<std::uint32_t>(grid.index({c.x + dx, c.y + dy}));
-          const CellCost before = grid.get(i);
+          const CellChange before = grid.changeOf(i);
           if (grid.set(i, randomCell(*rc::gen::arbitrary<std::uint32_t>()))) {
             changed.push_back(i);
-            changes.push_back({i, before});
+            changes.push_back(before);
           }
         }
       if (with_before)

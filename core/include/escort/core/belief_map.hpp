@@ -66,8 +66,8 @@ class BeliefMap {
   const CostGrid& costs() const { return costs_; }
   /// @brief Changes the weights (mid-mission changes are allowed).
   void setWeights(const CostWeights& w) { costs_.setWeights(w); }
-  /// @brief The cells whose CellCost changed since the last call, each once, with the CellCost
-  /// each had before the first of those changes.
+  /// @brief The cells whose CellCost changed since the last call, each once, with what a step into
+  /// each depended on before the first of those changes.
   std::vector<CellChange> takeChanges();
 
   bool known(std::size_t i) const { return known_.at(i); }

@@ -55,11 +55,15 @@ struct CellCost {
   friend bool operator==(const CellCost&, const CellCost&) = default;
 };
 
-/// @brief A cell whose CellCost changed, with the value it had before: D* Lite then knows the old
-/// cost of each edge into the cell (Koenig & Likhachev's c_old) and repairs only what it must.
+/// @brief A cell whose CellCost changed, with what a step into it depended on before (blocked,
+/// off-street, danger): D* Lite then knows the old cost of each edge into the cell (Koenig &
+/// Likhachev's c_old) and repairs only what it must. Without the gradient term that is all a step's
+/// cost depends on; with it, D* Lite repairs around the cell in full.
 struct CellChange {
   std::uint32_t cell = 0;
-  CellCost before;
+  bool was_blocked = false;
+  bool was_off_street = false;
+  std::uint8_t was_danger = 0;
 };
 
 /// @brief The grid of CellCost and the weights: the only input of D* Lite, A* and Dijkstra.
@@ -105,12 +109,18 @@ class CostGrid {
       c += gradient_table_[std::abs(static_cast<int>(height_.at(v)) - static_cast<int>(height_.at(u)))];
     return c < 1 ? 1 : c;
   }
-  /// @brief c(u, v) as it was when v's CellCost was @p before_v. Exact when the gradient term is
-  /// off (hasGradient() false): then a step's cost depends on the cell it enters only.
-  Cost edgeBefore(const CellCost& before_v, bool diagonal) const {
-    if (before_v.blocked) return kInfiniteCost;
-    const Cost c = term_table_[diagonal][before_v.off_street][before_v.danger];
+  /// @brief c(u, v) as it was before the change @p v of the cell entered. Exact when the gradient
+  /// term is off (hasGradient() false): then a step's cost depends on the cell it enters only.
+  Cost edgeBefore(const CellChange& v, bool diagonal) const {
+    if (v.was_blocked) return kInfiniteCost;
+    const Cost c = term_table_[diagonal][v.was_off_street][v.was_danger];
     return c < 1 ? 1 : c;
+  }
+  /// @brief A CellChange of cell @p i as it is now (call it before changing the cell).
+  CellChange changeOf(std::size_t i) const {
+    const std::uint8_t f = flags_.at(i);
+    return {static_cast<std::uint32_t>(i), static_cast<bool>(f & kBlocked), static_cast<bool>(f & kOffStreet),
+            danger_.at(i)};
   }
   /// @brief True when w_g != 0: a step's cost then also depends on the cell it leaves.
   bool hasGradient() const { return has_gradient_; }
