@@ -63,28 +63,12 @@ void BeliefMap::refreshCell(std::size_t i) {
     c.danger = pess ? 255 : danger_.at(i);
   }
   c.blocked = obstacles_near_.at(i) > 0;
-  if (dirty_.at(i)) {  // already a change of this tick: its first "before" stands
-    costs_.set(i, c);
-    return;
-  }
-  const CellChange before = costs_.changeOf(i);
-  if (costs_.set(i, c)) {
-    dirty_.at(i) = 1;
-    changes_.push_back(before);
-  }
+  recordChange(i, [&] { return costs_.set(i, c); });
 }
 
 void BeliefMap::refreshDanger(std::size_t i) {
   if (!known_.at(i) && params_.unknown == UnknownPolicy::PESSIMISTIC) return;  // unknown: full danger anyway
-  if (dirty_.at(i)) {
-    costs_.setDanger(i, danger_.at(i));
-    return;
-  }
-  const CellChange before = costs_.changeOf(i);
-  if (costs_.setDanger(i, danger_.at(i))) {
-    dirty_.at(i) = 1;
-    changes_.push_back(before);
-  }
+  recordChange(i, [&] { return costs_.setDanger(i, danger_.at(i)); });
 }
 
 void BeliefMap::addObstacle(Cell c, int delta) {

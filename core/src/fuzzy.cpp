@@ -42,7 +42,6 @@ double evaluateEngine(fl::Engine& e, double a, double b) {
 }  // namespace
 
 struct FuzzyController::RuleBase {
-  std::string file;
   std::unique_ptr<fl::Engine> engine;  // parsed and checked; only read after construction
   std::vector<const fl::Term*> a_terms, b_terms;
   std::vector<FlatRule> rules;  // empty: evaluate through the engine
@@ -145,7 +144,6 @@ std::shared_ptr<const FuzzyController::RuleBase> loadRuleBase(const std::string&
   std::lock_guard lock(mutex);
   if (auto it = cache.find(text); it != cache.end()) return it->second;
   auto base = std::make_shared<FuzzyController::RuleBase>();
-  base->file = file;
   try {
     base->engine.reset(fl::FllImporter().fromString(text));
   } catch (const fl::Exception& e) {

@@ -90,6 +90,20 @@ class BeliefMap {
  private:
   void refreshCell(std::size_t i);
   void refreshDanger(std::size_t i);  // refreshCell() when only danger_ changed
+  // Applies @p set (a CostGrid setter returning whether the cell changed) and records the first
+  // change of the cell since takeChanges(), with the cell as it was.
+  template <typename Set>
+  void recordChange(std::size_t i, Set&& set) {
+    if (dirty_.at(i)) {  // already a change of this tick: its first "before" stands
+      set();
+      return;
+    }
+    const CellChange before = costs_.changeOf(i);
+    if (set()) {
+      dirty_.at(i) = 1;
+      changes_.push_back(before);
+    }
+  }
   void addObstacle(Cell c, int delta);
   void recomputeDanger(int x0, int y0, int x1, int y1);
 

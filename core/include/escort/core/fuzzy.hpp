@@ -15,7 +15,6 @@
 /// documents the tables): scout_speed.fll, scout_turn_cf.fll, scout_turn_mc.fll.
 #include <memory>
 #include <string>
-#include <vector>
 
 namespace escort {
 
