@@ -18,6 +18,10 @@
 
 namespace escort::dds {
 
+namespace detail {
+int tidCacheAnchor();  // tid_cache.cpp: its syscall() must be linked wherever a participant is
+}
+
 using namespace eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
@@ -62,6 +66,7 @@ void loadProfiles() {
 
 Participant::Participant(int domain, const std::string& name, DomainParticipantListener* listener) : domain_(domain) {
   loadProfiles();
+  (void)detail::tidCacheAnchor();
   auto* factory = DomainParticipantFactory::get_instance();
   const std::string transport = std::getenv("ESCORT_TRANSPORT") ? std::getenv("ESCORT_TRANSPORT") : "";
   const bool lossy = transport.rfind("lossy:", 0) == 0;

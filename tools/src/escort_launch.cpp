@@ -233,6 +233,9 @@ int main(int argc, char** argv) {
     if (!picture_file.empty()) world_args.insert(world_args.end(), {"--picture", picture_file});
     if (!stats_file.empty()) world_args.insert(world_args.end(), {"--stats", stats_file});
     if (!map_file.empty()) world_args.insert(world_args.end(), {"--map", map_file});
+    // The world publishes its status every 10 ticks (each sample wakes this process); scheduled
+    // kills need to see every tick.
+    if (!kill_at.empty()) world_args.insert(world_args.end(), {"--status-every", "1"});
     start("escort-world", world_args);
     start("escort-convoy", {});
     for (int id = 1; id <= scouts; ++id) start("escort-scout-" + std::to_string(id), {"--id", std::to_string(id)});
@@ -248,7 +251,7 @@ int main(int argc, char** argv) {
     long tick = -1;
     bool failed = false;
     auto last_print = SteadyClock::now() - 10s;
-    auto last_rss = SteadyClock::now();
+    auto last_rss = SteadyClock::now(), last_wait = SteadyClock::now();
     while (children[0].running && !escort::dds::stopRequested()) {
       status_r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
       while (status_r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
@@ -280,6 +283,8 @@ int main(int argc, char** argv) {
           if (c.running) c.peak_rss_kb = std::max(c.peak_rss_kb, rssKb(c.pid));
         last_rss = SteadyClock::now();
       }
+      if (SteadyClock::now() - last_wait < 50ms) continue;  // reap children 20 times a second
+      last_wait = SteadyClock::now();
       for (auto& c : children) {
         if (!c.running) continue;
         int status = 0;

@@ -255,7 +255,8 @@ int WorldApp::run() {
     trajectory_.push_back(convoy.pose);
     world_.score(static_cast<long>(k), convoy, scouts);
     const auto outcome = world_.judge(static_cast<long>(k), convoy);
-    publishStatus(k, outcome == Outcome::RUNNING ? msg::RUNNING : msg::FINISHED);
+    if (outcome != Outcome::RUNNING || k % static_cast<std::uint64_t>(opt_.status_every) == 0)
+      publishStatus(k, outcome == Outcome::RUNNING ? msg::RUNNING : msg::FINISHED);
     if (!opt_.quiet && k % 100 == 0)
       std::fprintf(stderr,
                    "escort-world: tick %5llu  to goal %7.1f  convoy contacts %3ld  scout contacts %4ld  roster %zu\n",

@@ -26,6 +26,10 @@ struct WorldOptions {
   std::string report_file;
   std::string picture_file;
   std::string stats_file;  ///< tick round-trip statistics (JSON), for the benchmarks
+  /// Publish escort/status every this many ticks (and on every phase change). Each status sample
+  /// costs the world a write and every monitor a wake-up; 1 is for tick-exact monitors (the
+  /// launcher's --kill ID@TICK).
+  int status_every = 10;
   bool quiet = false;
 };
 
