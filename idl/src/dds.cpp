@@ -7,8 +7,13 @@
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
 #include <filesystem>
 #include <mutex>
+#include <thread>
+#include <vector>
 
 #include "escort/core/error.hpp"
 
@@ -92,7 +97,11 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
     qos.transport().user_transports.push_back(t);
     qos.transport().use_builtin_transports = false;
   }
-  participant_ = factory->create_participant(domain, qos, listener, listener ? StatusMask::all() : StatusMask::none());
+  // Not data_on_readers nor data_available: Fast DDS would route every reader's data to the
+  // participant's listener (data_on_readers even instead of a reader's own on_data_available).
+  participant_ = factory->create_participant(
+      domain, qos, listener,
+      listener ? StatusMask::all() >> StatusMask::data_on_readers() >> StatusMask::data_available() : StatusMask::none());
   if (!participant_) throw Error("DDS: cannot create participant '" + name + "' on domain " + std::to_string(domain));
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
@@ -101,8 +110,34 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
 
 Participant::~Participant() {
   if (!participant_) return;
+  // Fast DDS 2.9 race, caught here with gdb about once in ten missions: a reliable writer deleted
+  // while its periodic heartbeat fires can leave the event thread looping in
+  // StatefulWriter::add_gaps_for_holes_in_history_ with the writer's mutex held, which
+  // RTPSWriter::deinit then waits for: the process never exits. The heartbeat runs only while a
+  // sample is unacknowledged, so first let every writer be acknowledged (or its readers leave:
+  // the lease is 1 s); and a watchdog ends the process should the teardown hang all the same.
+  std::vector<DataWriter*> writers;
+  publisher_->get_datawriters(writers);
+  for (auto* w : writers) w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+  std::mutex m;
+  std::condition_variable cv;
+  bool done = false;
+  std::thread watchdog([&] {
+    std::unique_lock lock(m);
+    if (cv.wait_for(lock, std::chrono::seconds(5), [&] { return done; })) return;
+    std::fprintf(stderr,
+                 "escort: Fast DDS did not finish deleting the participant in 5 s (a Fast DDS 2.9 race in "
+                 "writer deletion); exiting without it\n");
+    std::_Exit(0);
+  });
   participant_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  {
+    std::lock_guard lock(m);
+    done = true;
+  }
+  cv.notify_one();
+  watchdog.join();
 }
 
 Topic* Participant::makeTopic(const std::string& name, TypeSupport& type) {

@@ -22,6 +22,47 @@ RobotLink::RobotLink(int domain, int robot_id, double wait_s) : id_(robot_id), w
   started_ = last_assert_ = SteadyClock::now();
 }
 
+RobotLink::~RobotLink() { stopClock(); }
+
+void RobotLink::stopClock() {
+  {
+    std::lock_guard<std::mutex> held(mutex_);
+    clock_handler_ = nullptr;
+  }
+  if (clock_r_) clock_r_->set_listener(nullptr);
+}
+
+void RobotLink::onClock(std::function<bool(const msg::Clock&)> handler) {
+  clock_handler_ = std::move(handler);
+  clock_r_->set_listener(&clock_listener_, fdds::StatusMask::data_available());
+  drainClock();
+}
+
+void RobotLink::drainClock() {
+  msg::Clock c;
+  fdds::SampleInfo info;
+  while (clock_r_->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    bool wake = false;
+    {
+      std::lock_guard<std::mutex> held(mutex_);
+      if (!clock_handler_ || handler_error_) continue;
+      try {
+        wake = clock_handler_(c);
+      } catch (...) {
+        handler_error_ = std::current_exception();
+        wake = true;
+      }
+    }
+    if (wake) event_.notify_all();
+  }
+}
+
+void RobotLink::waitEvent(std::unique_lock<std::mutex>& held, double seconds) {
+  event_.wait_for(held, std::chrono::duration<double>(seconds));
+  if (handler_error_) std::rethrow_exception(handler_error_);
+}
+
 void RobotLink::keepAlive() {
   const auto now = SteadyClock::now();
   if (now - last_assert_ > std::chrono::milliseconds(250)) {

@@ -4,7 +4,12 @@
 /// world's tiles, the clock it steps on, its pose writer (hello, per-tick poses, liveliness), and
 /// the watch on the world (a dead world makes the robot stop with a clear message).
 #include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -27,6 +32,7 @@ class RobotLink {
  public:
   /// @brief Joins @p domain as robot @p robot_id; waits at most @p wait_s for the world.
   RobotLink(int domain, int robot_id, double wait_s);
+  ~RobotLink();
 
   dds::Participant& participant() { return *participant_; }
   int id() const { return id_; }
@@ -36,23 +42,56 @@ class RobotLink {
   /// @brief The next clock sample (in tick order), or nullopt after @p timeout_s. Asserts the pose
   /// writer's liveliness while it waits. @throws WorldLost when the world has gone.
   std::optional<msg::Clock> nextClock(double timeout_s);
+  /// @brief From now on, every clock sample is handed to @p handler as it arrives, in Fast DDS's
+  /// receive thread (the samples already there first, in this thread). A robot that acts in the
+  /// thread that received its clock saves a thread hand-off per tick: the waiting main thread's
+  /// wake-up and sleep, two system calls and two context switches, which cost a scout about a sixth
+  /// of its CPU time in lockstep. The handler runs under lock() and must not block; what it throws
+  /// is rethrown by waitEvent(). Call without holding lock().
+  /// The handler returns true to wake the waiting thread (the mission finished).
+  void onClock(std::function<bool(const msg::Clock&)> handler);
+  /// @brief No handler runs after this returns (waits for a running one). Call without lock().
+  void stopClock();
+  /// @brief The lock the clock handler runs under: hold it to touch what the handler touches.
+  std::unique_lock<std::mutex> lock() { return std::unique_lock<std::mutex>(mutex_); }
+  /// @brief With lock() held: waits at most @p seconds, or until a handler asked to wake this thread
+  /// or threw; rethrows what the handler threw.
+  void waitEvent(std::unique_lock<std::mutex>& held, double seconds);
   /// @brief Announces the robot (pose with HELLO_TICK).
   void hello(const RobotState& s);
   /// @brief Keeps liveliness asserted and the world watched while the robot waits for something else.
   void idle();
   void publishPose(const RobotState& s, std::uint64_t tick);
+  /// @brief Asserts the pose writer's liveliness if the last write is 250 ms old.
+  void keepAlive();
+  /// @brief @throws WorldLost when the world has gone. Never call it under lock(): it reads the
+  /// clock reader's status, whose lock Fast DDS holds while the clock handler runs.
+  void checkWorld();
 
   /// @brief The pose of @p id in a clock (its pose at tick k-1), if any.
   static std::optional<RobotState> poseIn(const msg::Clock& c, int id);
   static bool inRoster(const msg::Clock& c, int id);
 
  private:
-  void keepAlive();
-  void checkWorld();
+  void drainClock();
+
+  class ClockListener : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    explicit ClockListener(RobotLink& link) : link_(link) {}
+    void on_data_available(eprosima::fastdds::dds::DataReader*) override { link_.drainClock(); }
+
+   private:
+    RobotLink& link_;
+  };
 
   int id_;
   double wait_s_;
-  std::unique_ptr<dds::Participant> participant_;
+  std::function<bool(const msg::Clock&)> clock_handler_;
+  std::exception_ptr handler_error_;
+  std::mutex mutex_;
+  std::condition_variable event_;
+  ClockListener clock_listener_{*this};
+  std::unique_ptr<dds::Participant> participant_;  // after the listener: deleted before it
   eprosima::fastdds::dds::DataReader *terrain_r_ = nullptr, *clock_r_ = nullptr;
   eprosima::fastdds::dds::DataWriter* pose_w_ = nullptr;
   std::chrono::steady_clock::time_point last_assert_, unmatched_since_, started_;

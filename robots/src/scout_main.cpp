@@ -35,31 +35,26 @@ int main(int argc, char** argv) {
                                                         map.height());
       escort::RobotState state{id, brain->pose(), escort::Behaviour::NONE};
       link.hello(state);
-      bool joined = false, placed = false;
+      bool joined = false, placed = false, finished = false;
       auto last_hello = std::chrono::steady_clock::now();
       std::uint64_t last_tick = escort::msg::HELLO_TICK, seq = 0;
       std::fprintf(stderr, "%s: terrain %d x %d received, announced\n", me.c_str(), map.width(), map.height());
-      while (!escort::dds::stopRequested()) {
-        auto clock = link.nextClock(0.5);
-        if (!clock) {
-          if (!joined && std::chrono::steady_clock::now() - last_hello > std::chrono::seconds(1)) {
-            link.hello(state);
-            last_hello = std::chrono::steady_clock::now();
-          }
-          continue;
-        }
-        if (clock->finished()) {
+      // One tick, in the thread that received the clock (RobotLink::onClock). Returns true when the
+      // mission has finished.
+      auto act = [&](const escort::msg::Clock& clock) {
+        if (finished) return true;
+        if (clock.finished()) {
           std::fprintf(stderr, "%s: mission finished\n", me.c_str());
-          return 0;
+          return finished = true;
         }
-        if (last_tick != escort::msg::HELLO_TICK && clock->tick() <= last_tick) continue;
-        if (!escort::robots::RobotLink::inRoster(*clock, id)) {
+        if (last_tick != escort::msg::HELLO_TICK && clock.tick() <= last_tick) return false;
+        if (!escort::robots::RobotLink::inRoster(clock, id)) {
           if (joined)
             std::fprintf(stderr, "%s: dropped from the roster at tick %llu; announcing again\n", me.c_str(),
-                         static_cast<unsigned long long>(clock->tick()));
+                         static_cast<unsigned long long>(clock.tick()));
           joined = false;
-          if (!placed && clock->tick() > 0) {  // joining a running mission: start next to the convoy
-            if (auto convoy = escort::robots::RobotLink::poseIn(*clock, escort::kConvoyId)) {
+          if (!placed && clock.tick() > 0) {  // joining a running mission: start next to the convoy
+            if (auto convoy = escort::robots::RobotLink::poseIn(clock, escort::kConvoyId)) {
               brain = std::make_unique<escort::ScoutBrain>(
                   id, escort::initialScoutPose(map, convoy->pose.x, convoy->pose.y, id, n), params, map.width(),
                   map.height());
@@ -69,27 +64,47 @@ int main(int argc, char** argv) {
           placed = true;
           link.hello(state);
           last_hello = std::chrono::steady_clock::now();
-          continue;
+          return false;
         }
         if (!joined)
           std::fprintf(stderr, "%s: in the roster from tick %llu\n", me.c_str(),
-                       static_cast<unsigned long long>(clock->tick()));
+                       static_cast<unsigned long long>(clock.tick()));
         joined = placed = true;
-        last_tick = clock->tick();
+        last_tick = clock.tick();
         escort::ScoutInputs in;
-        in.tick = static_cast<long>(clock->tick());
+        in.tick = static_cast<long>(clock.tick());
         in.terrain = &map.cells;
-        const auto intruders = escort::dds::fromMsg(clock->intruders());
+        const auto intruders = escort::dds::fromMsg(clock.intruders());
         in.intruders = &intruders;
-        in.convoy = escort::robots::RobotLink::poseIn(*clock, escort::kConvoyId)
+        in.convoy = escort::robots::RobotLink::poseIn(clock, escort::kConvoyId)
                         .value_or(escort::RobotState{escort::kConvoyId, {}, escort::Behaviour::NONE});
-        for (const auto& pose : clock->poses())
+        for (const auto& pose : clock.poses())
           if (pose.robot_id() != escort::kConvoyId) in.scouts.push_back(escort::dds::fromMsg(pose));
         const auto out = brain->step(in);
         state = out.state;
-        auto report = escort::dds::toMsg(id, clock->tick(), seq++, out.patch, out.sightings);
+        auto report = escort::dds::toMsg(id, clock.tick(), seq++, out.patch, out.sightings);
         if (!report_w->write(&report)) throw escort::Error("DDS: write on escort/report failed");
-        link.publishPose(state, clock->tick());
+        link.publishPose(state, clock.tick());
+        return false;
+      };
+      link.onClock(act);
+      struct StopClock {  // no handler runs once the locals it uses start to go
+        escort::robots::RobotLink& link;
+        ~StopClock() { link.stopClock(); }
+      } stop_clock{link};
+      // This thread keeps the liveliness asserted, repeats the hello and watches the world.
+      while (!escort::dds::stopRequested()) {
+        {
+          auto held = link.lock();
+          link.waitEvent(held, 0.1);
+          if (finished) break;
+          link.keepAlive();  // under the lock, like the handler's writes (a hello must not follow a pose)
+          if (!joined && std::chrono::steady_clock::now() - last_hello > std::chrono::seconds(1)) {
+            link.hello(state);
+            last_hello = std::chrono::steady_clock::now();
+          }
+        }
+        link.checkWorld();
       }
       return 0;
     } catch (const escort::robots::WorldLost& e) {

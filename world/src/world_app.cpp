@@ -20,8 +20,64 @@ namespace fdds = eprosima::fastdds::dds;
 using SteadyClock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-namespace {
-const eprosima::fastrtps::Duration_t kPoll(0, 50'000'000);  // 50 ms
+void PoseInbox::expect(std::uint64_t tick, const std::set<int>& ids) {
+  std::lock_guard lock(mutex_);
+  tick_ = tick;
+  missing_ = ids;
+  for (const auto& s : inbox_)
+    if (s.pose.tick() == tick) missing_.erase(s.pose.robot_id());
+  if (missing_.empty()) woken_ = true;
+}
+
+std::vector<PoseInbox::Sample> PoseInbox::take() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(inbox_, {});
+}
+
+void PoseInbox::wait(double seconds) {
+  std::unique_lock lock(mutex_);
+  cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return woken_; });
+  woken_ = false;
+}
+
+void PoseInbox::wake() {
+  {
+    std::lock_guard lock(mutex_);
+    woken_ = true;
+  }
+  cv_.notify_one();
+}
+
+void PoseInbox::on_data_available(fdds::DataReader* reader) {
+  // The participant listens to everything: other readers' data may come here too.
+  if (reader->get_topicdescription()->get_name() != dds::topic::kPose) return;
+  Sample s;
+  fdds::SampleInfo info;
+  bool wake_up = false;
+  {
+    std::lock_guard lock(mutex_);
+    while (reader->take_next_sample(&s.pose, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      s.publication = info.publication_handle;
+      if (s.pose.tick() == msg::HELLO_TICK) wake_up = true;
+      if (s.pose.tick() == tick_ && missing_.erase(s.pose.robot_id()) && missing_.empty()) wake_up = true;
+      inbox_.push_back(s);
+    }
+    if (wake_up) woken_ = true;
+  }
+  if (wake_up) cv_.notify_one();
+}
+
+void PoseInbox::on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) {
+  PeerWatch::on_liveliness_changed(reader, status);
+  if (status.not_alive_count_change > 0) wake();
+}
+
+void PoseInbox::on_participant_discovery(fdds::DomainParticipant* participant,
+                                         eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  const bool gone = info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT;
+  PeerWatch::on_participant_discovery(participant, std::move(info));
+  if (gone) wake();
 }
 
 WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
@@ -37,7 +93,8 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   intruders_w_ = p.writer(p.topic<msg::IntrudersPubSubType>(dds::topic::kIntruders));
   status_w_ = p.writer(p.topic<msg::StatusPubSubType>(dds::topic::kStatus));
   pose_r_ =
-      p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_, fdds::StatusMask::liveliness_changed());
+      p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_,
+               fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
   if (!opt_.picture_file.empty()) {  // the picture needs the plan and what was sensed
     plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
     patch_r_ = p.reader(p.topic<msg::ReportPubSubType>(dds::topic::kReport));
@@ -47,11 +104,8 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
 WorldApp::~WorldApp() = default;
 
 void WorldApp::drainPoses(std::uint64_t tick, std::map<int, RobotState>* got) {
-  msg::RobotPose m;
-  fdds::SampleInfo info;
-  while (pose_r_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    watch_.bind(info.publication_handle, m.robot_id());
+  for (const auto& [m, publication] : watch_.take()) {
+    watch_.bind(publication, m.robot_id());
     const int id = m.robot_id();
     if (id == kConvoyId) convoy_suspect_.reset();  // alive after all
     if (m.tick() == msg::HELLO_TICK) {
@@ -134,7 +188,7 @@ bool WorldApp::waitForTeam() {
   const auto deadline = SteadyClock::now() + std::chrono::duration<double>(opt_.wait_s);
   int last_count = -1;
   while (!dds::stopRequested()) {
-    pose_r_->wait_for_unread_message(kPoll);
+    watch_.wait(0.05);
     drainPoses(0, nullptr);
     dropDead();
     const int scouts = static_cast<int>(
@@ -164,6 +218,9 @@ bool WorldApp::waitForTeam() {
 bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) {
   // Lockstep: every roster robot's pose of this tick, or its death. Free-running: one period.
   const auto period_end = SteadyClock::now() + std::chrono::duration<double>(opt_.rate_hz ? 1.0 / *opt_.rate_hz : 0.0);
+  std::set<int> expected;
+  for (const auto& [id, s] : current_) expected.insert(id);
+  watch_.expect(tick, expected);
   while (!dds::stopRequested()) {
     drainPoses(tick, &got);
     dropDead();
@@ -180,7 +237,7 @@ bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) 
     for (const auto& [id, s] : current_)
       if (!got.count(id)) all = false;
     if (all) return true;
-    pose_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 20'000'000));
+    watch_.wait(0.02);
   }
   return false;
 }

@@ -4,10 +4,14 @@
 /// It owns the true terrain (published as transient-local tiles), the intruders and the clock, and
 /// scores the mission with the same core World the in-process MissionRunner uses.
 #include <chrono>
+#include <condition_variable>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "escort/core/config.hpp"
 #include "escort/core/world.hpp"
@@ -33,6 +37,40 @@ struct WorldOptions {
   bool quiet = false;
 };
 
+/// @brief The world's pose reader listener: takes the poses in Fast DDS's receive thread and wakes
+/// the main thread once per tick, when the last expected pose came (or a hello, or a death), instead
+/// of once per pose: each wake-up of a waiting thread costs two system calls and two context
+/// switches, which the lockstep tick pays for every robot. Also the world's PeerWatch.
+class PoseInbox : public dds::PeerWatch {
+ public:
+  struct Sample {
+    msg::RobotPose pose;
+    eprosima::fastrtps::rtps::InstanceHandle_t publication;
+  };
+  /// @brief Wake the waiting thread once every robot in @p ids has sent its pose of @p tick.
+  void expect(std::uint64_t tick, const std::set<int>& ids);
+  /// @brief The poses received since the last call, in arrival order.
+  std::vector<Sample> take();
+  /// @brief Waits at most @p seconds for a wake-up.
+  void wait(double seconds);
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+
+ private:
+  void wake();
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<Sample> inbox_;
+  std::uint64_t tick_ = msg::HELLO_TICK;
+  std::set<int> missing_;
+  bool woken_ = false;
+};
+
 class WorldApp {
  public:
   WorldApp(const Config& config, TerrainMap map, WorldOptions options);
@@ -54,7 +92,7 @@ class WorldApp {
   MissionParams params_;
   WorldOptions opt_;
   World world_;
-  dds::PeerWatch watch_;
+  PoseInbox watch_;
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataWriter *clock_w_ = nullptr, *terrain_w_ = nullptr, *intruders_w_ = nullptr,
                                      *status_w_ = nullptr;
