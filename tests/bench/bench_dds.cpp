@@ -2,6 +2,7 @@
 // lockstep) against the same mission in one process (MissionRunner), in one run; tick round-trip
 // percentiles; resident memory per scout process; and whether 32 scouts complete a mission on this
 // machine. The last line of output is one JSON object.
+#include <algorithm>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -68,12 +69,20 @@ int main(int argc, char** argv) {
   const fs::path work = fs::temp_directory_path() / ("escort-bench-dds-" + std::to_string(getpid()));
   fs::create_directories(work);
 
-  std::fprintf(stderr, "escort-bench-dds: the default mission in one process ...\n");
-  const auto t0 = std::chrono::steady_clock::now();
-  escort::MissionRunner sim(escort::Config{});
-  sim.run();
-  const double sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto sim_report = nlohmann::json::parse(sim.report());
+  // The one-process baseline: this shared machine's speed drifts within seconds, so the mission
+  // runs twice before and once after the DDS run, and the median is the baseline.
+  std::vector<double> sim_runs;
+  nlohmann::json sim_report;
+  auto runSim = [&] {
+    std::fprintf(stderr, "escort-bench-dds: the default mission in one process ...\n");
+    const auto t0 = std::chrono::steady_clock::now();
+    escort::MissionRunner sim(escort::Config{});
+    sim.run();
+    sim_runs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    sim_report = nlohmann::json::parse(sim.report());
+  };
+  runSim();
+  runSim();
 
   std::fprintf(stderr, "escort-bench-dds: the same mission over DDS (escort-launch, 8 scouts) ...\n");
   const auto t1 = std::chrono::steady_clock::now();
@@ -85,6 +94,9 @@ int main(int argc, char** argv) {
   const auto stats = readJson(work / "stats.json");
   const auto rss = readJson(work / "rss.json");
   const auto dds_report = readJson(work / "dds.json");
+  runSim();
+  std::sort(sim_runs.begin(), sim_runs.end());
+  const double sim_s = sim_runs[1];
   double scout_rss = 0;
   if (rss.is_object())
     for (const auto& [name, mb] : rss.items())
@@ -108,6 +120,7 @@ int main(int argc, char** argv) {
   j["launch_exit_code"] = rc;
   j["identical_report"] = dds_report == sim_report;
   j["sim_s"] = sim_s;
+  j["sim_runs_s"] = sim_runs;
   j["dds_mission_s"] = mission_s;
   j["dds_wall_s"] = dds_wall_s;
   j["dds_over_sim_ratio"] = sim_s > 0 ? mission_s / sim_s : 0.0;
