@@ -31,6 +31,6 @@ for pid in $(grep -o 'pid [0-9]*' "$WORK/out.log" | awk '{print $2}'); do
   kill -0 "$pid" 2>/dev/null && fail "process $pid is still running"
 done
 after=$(ls /dev/shm | sort)
-new=$(comm -13 <(echo "$before") <(echo "$after") | grep -c fastrtps || true)
+new=$(comm -13 <(echo "$before") <(echo "$after") | grep -cE "fastrtps|fast_datasharing" || true)
 ((new == 0)) || fail "stale shared-memory files left: $(comm -13 <(echo "$before") <(echo "$after"))"
 echo "ok"

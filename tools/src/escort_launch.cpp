@@ -77,13 +77,17 @@ std::string tail(const fs::path& p, int lines) {
   return out;
 }
 
-// The Fast DDS shared-memory files (segments, ports, their semaphores) in /dev/shm.
+// The Fast DDS shared-memory files in /dev/shm: the SHM transport's segments, ports and their
+// semaphores, and the data-sharing pools of writers of bounded types (escort/pose, escort/plan),
+// which a SIGKILLed process leaves behind too and `fastdds shm clean` does not remove.
 std::set<std::string> shmEntries() {
   std::set<std::string> out;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator("/dev/shm", ec)) {
     const auto name = e.path().filename().string();
-    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0) out.insert(name);
+    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0 ||
+        name.rfind("fast_datasharing_", 0) == 0)
+      out.insert(name);
   }
   return out;
 }
