@@ -49,8 +49,6 @@ void PoseInbox::wake() {
 }
 
 void PoseInbox::on_data_available(fdds::DataReader* reader) {
-  // The participant listens to everything: other readers' data may come here too.
-  if (reader->get_topicdescription()->get_name() != dds::topic::kPose) return;
   Sample s;
   fdds::SampleInfo info;
   bool wake_up = false;
