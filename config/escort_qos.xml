@@ -3,17 +3,19 @@
      (or the one named by ESCORT_QOS_FILE). Topic profiles are named after the topic.
      Why these values:
      - lease 1 s / announcement 0.25 s: a killed peer is noticed in about 1 s, not 20 s.
-     - escort/pose: MANUAL_BY_TOPIC liveliness, asserted by every write and every 250 ms by each
-       robot (a lockstep tick may take longer than the lease), plus DEADLINE: robot death detection
-       that does not suffer Fast DDS bug #4373 (AUTOMATIC / MANUAL_BY_PARTICIPANT can hide one dead
-       writer while others of the same kind live). Depth 1, transient local: a world that starts
-       late still receives each robot's hello; in lockstep one pose per tick is in flight.
+     - escort/pose: MANUAL_BY_TOPIC liveliness, asserted by the pose every robot writes every 250 ms
+       (its latest hello or tick pose), plus DEADLINE: robot death detection that does not suffer
+       Fast DDS bug #4373 (AUTOMATIC / MANUAL_BY_PARTICIPANT can hide one dead writer while others of
+       the same kind live). Depth 1, transient local: a world that starts late still receives each
+       robot's hello. The pose of every lockstep tick travels in the robot's report instead: on this
+       topic, each sample restarts two timers (liveliness, deadline) in every reader, and each timer
+       restart wakes the reader's event thread.
      - writers: a heartbeat every 50 ms (Fast DDS: 3 s), so that a sample lost on a lossy link is
        repaired within about 50 ms instead of stalling a lockstep tick for seconds.
      - keyed topics: unlimited instances (Fast DDS allows 10 by default; a map has more tiles and a
        team more robots).
-     - reports (a scout's patch and sightings of a tick): reliable keep-all, so the convoy's belief
-       never misses a cell.
+     - reports (a robot's pose, patch and sightings of a tick): reliable keep-all, so the convoy's
+       belief never misses a cell and the world's lockstep barrier never misses a pose.
      - terrain, plan, params, status: transient local, so late joiners get the current state.
      - every history: DYNAMIC_REUSABLE memory. Fast DDS's default (PREALLOCATED_WITH_REALLOC) gave the
        keep-all report writer a freshly calloc'ed payload, page faults included, for every sample

@@ -52,15 +52,16 @@ std::vector<IntruderState> fromMsg(const std::vector<msg::IntruderState>& m) {
   return out;
 }
 
-msg::Report toMsg(int robot_id, std::uint64_t tick, std::uint64_t seq, const MapPatch& p,
-                  const std::vector<IntruderSighting>& s) {
+msg::Report toMsg(const RobotState& s, std::uint64_t tick, std::uint64_t seq, const MapPatch& p,
+                  const std::vector<IntruderSighting>& sightings) {
   msg::Report m;
-  m.robot_id(robot_id);
+  m.robot_id(s.id);
   m.tick(tick);
   m.seq(seq);
+  m.pose(toMsg(s, tick));
   m.cell_index(p.cells);
   m.value(p.values);
-  for (const auto& x : s) {
+  for (const auto& x : sightings) {
     msg::Sighting one;
     one.intruder_id(x.id);
     one.x(x.x);

@@ -1,9 +1,14 @@
 // escort-convoy: the convoy as its own process, calling core's ConvoyBrain and nothing else.
 #include <chrono>
 #include <cstdio>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <functional>
 #include <map>
-#include <set>
+#include <optional>
+#include <thread>
+#include <vector>
 
 #include "escort/core/cli.hpp"
 #include "escort/core/convoy.hpp"
@@ -14,23 +19,17 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 
-// The scouts' reports, buffered by (scout, tick) until the convoy fuses them.
+// The scouts' reports, buffered by (scout, tick) until the convoy fuses them. Filled by the report
+// reader's listener (in Fast DDS's receive thread), read by the convoy's step: both under the
+// RobotLink's lock.
 class ReportInbox {
  public:
-  explicit ReportInbox(fdds::DataReader* reports) : reports_(reports) {}
-
-  void drain() {
-    escort::msg::Report m;
-    fdds::SampleInfo info;
-    while (reports_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
-      if (info.valid_data) {
-        auto& r = inbox_[{m.robot_id(), m.tick()}];
-        r.patch.cells = std::move(m.cell_index());
-        r.patch.values = std::move(m.value());
-        r.sightings = escort::dds::sightingsOf(m);
-      }
+  void add(escort::msg::Report&& m) {
+    auto& r = inbox_[{m.robot_id(), m.tick()}];
+    r.patch.cells = std::move(m.cell_index());
+    r.patch.values = std::move(m.value());
+    r.sightings = escort::dds::sightingsOf(m);
   }
-  void wait(double seconds) { reports_->wait_for_unread_message(eprosima::fastrtps::Duration_t(seconds)); }
   bool complete(int id, std::uint64_t tick) const { return inbox_.count({id, tick}) > 0; }
   // Takes the reports of `ids` at `tick` (what is there), and every report of any tick <= `upto`.
   std::vector<escort::ScoutReport> take(const std::vector<int>& ids, std::uint64_t tick, bool everything) {
@@ -55,9 +54,47 @@ class ReportInbox {
     escort::MapPatch patch;
     std::vector<escort::IntruderSighting> sightings;
   };
-  fdds::DataReader* reports_;
   std::map<std::pair<int, std::uint64_t>, Slot> inbox_;
 };
+
+// Hands the scouts' reports to the convoy as they arrive, in Fast DDS's receive thread. Declared
+// before the RobotLink, so that it outlives the participant that calls it; close() (under the
+// link's lock) ends the deliveries before the convoy's locals go.
+class ReportListener : public fdds::DataReaderListener {
+ public:
+  // `deliver` runs under the link's lock with the reports taken (the convoy's own excluded).
+  void open(escort::robots::RobotLink& link, std::function<void(std::vector<escort::msg::Report>&)> deliver) {
+    link_ = &link;
+    deliver_ = std::move(deliver);
+  }
+  void close() {
+    if (!link_) return;
+    auto held = link_->lock();
+    closed_ = true;
+  }
+
+  void on_data_available(fdds::DataReader* reader) override {
+    // The convoy's own report write delivers to this reader in the writing thread, under the lock:
+    // those samples wait for the next call (they are skipped anyway).
+    if (writing || !link_) return;
+    std::vector<escort::msg::Report> got;
+    escort::msg::Report m;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data && m.robot_id() != escort::kConvoyId) got.push_back(std::move(m));
+    if (got.empty()) return;
+    auto held = link_->lock();
+    if (!closed_) deliver_(got);
+  }
+  // True in a thread while the convoy acts (and writes): see on_data_available.
+  static thread_local bool writing;
+
+ private:
+  escort::robots::RobotLink* link_ = nullptr;
+  std::function<void(std::vector<escort::msg::Report>&)> deliver_;
+  bool closed_ = false;
+};
+thread_local bool ReportListener::writing = false;
 
 }  // namespace
 
@@ -79,9 +116,13 @@ int main(int argc, char** argv) {
     const auto params = escort::missionParams(config);
     escort::dds::installStopSignals();
     try {
+      ReportListener reports;
       escort::robots::RobotLink link(escort::dds::resolveDomain(domain), escort::kConvoyId, wait_s);
       auto& p = link.participant();
-      ReportInbox inbox(p.reader(p.topic<escort::msg::ReportPubSubType>(escort::dds::topic::kReport)));
+      // The report reader comes first, so that the scouts' report writers have matched it when the
+      // world starts the mission (reports are volatile). Until open() it leaves samples in the reader.
+      auto* report_r = p.reader(p.topic<escort::msg::ReportPubSubType>(escort::dds::topic::kReport), &reports,
+                                fdds::StatusMask::data_available());
       auto* params_topic = p.topic<escort::msg::ParamsPubSubType>(escort::dds::topic::kParams);
       auto* params_r = p.reader(params_topic);
       // The convoy echoes the weights in force (transient local), so that escort-ctl get/set see
@@ -93,55 +134,52 @@ int main(int argc, char** argv) {
       const auto map = link.waitTerrain();
       escort::ConvoyBrain brain(map, params);
       escort::RobotState state{escort::kConvoyId, brain.pose(), escort::Behaviour::NONE};
+      // Hello once the world's report reader hears the convoy and the expected scouts' report writers
+      // have matched the convoy's reader (bounded: scouts may come later, and then wait for it).
+      link.waitReportReaders(2, 3.0);  // the world, and the convoy's own reader
+      for (auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+           !escort::dds::stopRequested() && std::chrono::steady_clock::now() < until;) {
+        fdds::SubscriptionMatchedStatus st;
+        report_r->get_subscription_matched_status(st);
+        if (st.current_count >= params.scouts + 1) break;  // + its own writer
+        link.keepAlive();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
       link.hello(state);
       std::fprintf(stderr, "escort-convoy: terrain %d x %d received, announced\n", map.width(), map.height());
-      std::uint64_t last_tick = escort::msg::HELLO_TICK, params_revision = 0;
-      escort::Cost last_cost = -1;
-      bool joined = false;
-      while (!escort::dds::stopRequested()) {
-        auto clock = link.nextClock(0.5);
-        if (!clock) {
-          if (!joined) link.hello(state);
-          continue;
-        }
-        if (clock->finished()) {
-          std::fprintf(stderr, "escort-convoy: mission finished\n");
-          return 0;
-        }
-        if (last_tick != escort::msg::HELLO_TICK && clock->tick() <= last_tick) continue;
-        if (!escort::robots::RobotLink::inRoster(*clock, escort::kConvoyId)) {
-          link.hello(state);
-          continue;
-        }
-        joined = true;
-        last_tick = clock->tick();
-        const std::uint64_t k = clock->tick();
+
+      // The convoy acts on tick k once it holds the clock of k and, in lockstep, the reports of k-1
+      // of every scout the clock names: in the receive thread that brought the last of them (the
+      // clock's or a report's), so that no thread hand-off sits on the tick's critical path. The
+      // main thread only gives up waiting for reports that never come (--report-wait).
+      ReportInbox inbox;
+      std::optional<escort::msg::Clock> pending;  // the clock the convoy has not acted on yet
+      auto pending_since = std::chrono::steady_clock::now();
+      std::uint64_t last_tick = escort::msg::HELLO_TICK, params_revision = 0, last_plan_tick = 0;
+      auto last_plan_status = escort::PlanStatus::NO_PATH;
+      bool finished = false;
+      auto act = [&](bool give_up) {
+        const auto& clock = *pending;
+        const std::uint64_t k = clock.tick();
         // The reports of tick k-1 from every reporter (lockstep), or whatever came (free-running).
-        const std::vector<int> reporters(clock->reporters().begin(), clock->reporters().end());
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(report_wait_s);
-        inbox.drain();
-        if (clock->lockstep() && k > 0) {
-          for (;;) {
-            bool all = true;
-            for (int id : reporters) all = all && inbox.complete(id, k - 1);
-            if (all || escort::dds::stopRequested()) break;
-            if (std::chrono::steady_clock::now() > deadline) {
-              std::fprintf(stderr,
-                           "escort-convoy: tick %llu: reports of tick %llu missing from some scouts; going on\n",
-                           static_cast<unsigned long long>(k), static_cast<unsigned long long>(k - 1));
-              break;
-            }
-            link.idle();
-            inbox.wait(0.005);
-            inbox.drain();
-          }
-        }
+        const std::vector<int> reporters(clock.reporters().begin(), clock.reporters().end());
+        if (clock.lockstep() && k > 0 && !give_up)
+          for (int id : reporters)
+            if (!inbox.complete(id, k - 1)) return;  // a report's arrival calls again
+        if (give_up)
+          std::fprintf(stderr, "escort-convoy: tick %llu: reports of tick %llu missing from some scouts; going on\n",
+                       static_cast<unsigned long long>(k), static_cast<unsigned long long>(k - 1));
+        ReportListener::writing = true;
+        struct Reset {
+          ~Reset() { ReportListener::writing = false; }
+        } reset;
+        last_tick = k;
         escort::ConvoyInputs in;
         in.tick = static_cast<long>(k);
         in.terrain = &map.cells;
-        const auto intruders = escort::dds::fromMsg(clock->intruders());
+        const auto intruders = escort::dds::fromMsg(clock.intruders());
         in.intruders = &intruders;
-        in.reports = k == 0 ? std::vector<escort::ScoutReport>{} : inbox.take(reporters, k - 1, !clock->lockstep());
+        in.reports = k == 0 ? std::vector<escort::ScoutReport>{} : inbox.take(reporters, k - 1, !clock.lockstep());
         // Operator weights (escort/params): the newest revision.
         escort::msg::Params pm;
         fdds::SampleInfo info;
@@ -153,14 +191,62 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "escort-convoy: new weights (revision %llu) at tick %llu\n",
                          static_cast<unsigned long long>(pm.revision()), static_cast<unsigned long long>(k));
           }
+        pending.reset();
         const auto out = brain.step(in);
         state = out.state;
-        if (out.plan.cost != last_cost || k % 20 == 0) {
+        // escort/plan is for monitors and the world's picture: every 10 ticks and whenever the plan's
+        // status changes (walking the whole path for every tick cost the convoy ~8 % of its CPU).
+        if (out.plan.status != last_plan_status || k >= last_plan_tick + 10 || k == 0) {
           auto plan = escort::dds::toMsg(k, brain.fullPlan());
           plan_w->write(&plan);
-          last_cost = out.plan.cost;
+          last_plan_status = out.plan.status;
+          last_plan_tick = k;
         }
-        link.publishPose(state, k);
+        link.report(state, k, {}, {});
+      };
+      reports.open(link, [&](std::vector<escort::msg::Report>& got) {
+        for (auto& m : got) inbox.add(std::move(m));
+        if (pending) act(false);
+      });
+      reports.on_data_available(report_r);  // what came before open()
+      link.onClock([&](const escort::msg::Clock& clock) {
+        if (finished) return true;
+        if (clock.finished()) {
+          std::fprintf(stderr, "escort-convoy: mission finished\n");
+          auto plan = escort::dds::toMsg(last_tick, brain.fullPlan());  // the final plan, for the monitors
+          plan_w->write(&plan);
+          return finished = true;
+        }
+        if (last_tick != escort::msg::HELLO_TICK && clock.tick() <= last_tick) return false;
+        if (!escort::robots::RobotLink::inRoster(clock, escort::kConvoyId)) {
+          link.hello(state);
+          return false;
+        }
+        if (pending)  // free-running: a newer clock replaces one still waiting
+          std::fprintf(stderr, "escort-convoy: tick %llu skipped\n", static_cast<unsigned long long>(pending->tick()));
+        pending = clock;
+        pending_since = std::chrono::steady_clock::now();
+        act(false);
+        return false;
+      });
+      struct StopHandlers {  // no handler runs once the locals it uses start to go
+        escort::robots::RobotLink& link;
+        ReportListener& reports;
+        ~StopHandlers() {
+          link.stopClock();
+          reports.close();
+        }
+      } stop_handlers{link, reports};
+      while (!escort::dds::stopRequested()) {
+        {
+          auto held = link.lock();
+          link.waitEvent(held, 0.1);
+          if (finished) break;
+          link.keepAlive();
+          if (pending && std::chrono::steady_clock::now() - pending_since > std::chrono::duration<double>(report_wait_s))
+            act(true);
+        }
+        link.checkWorld();
       }
       return 0;
     } catch (const escort::robots::WorldLost& e) {

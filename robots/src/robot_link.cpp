@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <thread>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
@@ -19,6 +21,7 @@ RobotLink::RobotLink(int domain, int robot_id, double wait_s) : id_(robot_id), w
   terrain_r_ = p.reader(p.topic<msg::TerrainTilePubSubType>(dds::topic::kTerrain));
   clock_r_ = p.reader(p.topic<msg::ClockPubSubType>(dds::topic::kClock));
   pose_w_ = p.writer(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose));
+  report_w_ = p.writer(p.topic<msg::ReportPubSubType>(dds::topic::kReport));
   started_ = last_assert_ = SteadyClock::now();
 }
 
@@ -66,7 +69,11 @@ void RobotLink::waitEvent(std::unique_lock<std::mutex>& held, double seconds) {
 void RobotLink::keepAlive() {
   const auto now = SteadyClock::now();
   if (now - last_assert_ > std::chrono::milliseconds(250)) {
-    pose_w_->assert_liveliness();
+    if (have_pose_) {
+      if (!pose_w_->write(&last_pose_)) throw Error("DDS: write on escort/pose failed");
+    } else {
+      pose_w_->assert_liveliness();
+    }
     last_assert_ = now;
   }
 }
@@ -109,34 +116,29 @@ TerrainMap RobotLink::waitTerrain() {
   throw WorldLost("stopped before the terrain arrived");
 }
 
-std::optional<msg::Clock> RobotLink::nextClock(double timeout_s) {
-  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
-  msg::Clock c;
-  fdds::SampleInfo info;
-  while (!dds::stopRequested()) {
-    if (clock_r_->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) return c;
-      continue;
-    }
+void RobotLink::waitReportReaders(int count, double max_s) {
+  const auto until = SteadyClock::now() + std::chrono::duration<double>(max_s);
+  fdds::PublicationMatchedStatus st;
+  while (!dds::stopRequested() && SteadyClock::now() < until) {
+    report_w_->get_publication_matched_status(st);
+    if (st.current_count >= count) return;
     keepAlive();
-    checkWorld();
-    if (SteadyClock::now() >= deadline) return std::nullopt;
-    clock_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 50'000'000));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return std::nullopt;
 }
 
-void RobotLink::idle() {
-  keepAlive();
-  checkWorld();
-}
-
-void RobotLink::hello(const RobotState& s) { publishPose(s, msg::HELLO_TICK); }
-
-void RobotLink::publishPose(const RobotState& s, std::uint64_t tick) {
-  auto m = dds::toMsg(s, tick);
-  if (!pose_w_->write(&m)) throw Error("DDS: write on escort/pose failed");
+void RobotLink::hello(const RobotState& s) {
+  last_pose_ = dds::toMsg(s, msg::HELLO_TICK);
+  have_pose_ = true;
+  if (!pose_w_->write(&last_pose_)) throw Error("DDS: write on escort/pose failed");
   last_assert_ = SteadyClock::now();
+}
+
+void RobotLink::report(const RobotState& s, std::uint64_t tick, const MapPatch& patch,
+                       const std::vector<IntruderSighting>& sightings) {
+  auto m = dds::toMsg(s, tick, report_seq_++, patch, sightings);
+  if (!report_w_->write(&m)) throw Error("DDS: write on escort/report failed");
+  last_pose_ = m.pose();
 }
 
 std::optional<RobotState> RobotLink::poseIn(const msg::Clock& c, int id) {

@@ -1,8 +1,9 @@
 #pragma once
 /// @file robot_link.hpp
 /// @brief What every robot process shares: its participant, the terrain it assembles from the
-/// world's tiles, the clock it steps on, its pose writer (hello, per-tick poses, liveliness), and
-/// the watch on the world (a dead world makes the robot stop with a clear message).
+/// world's tiles, the clock it steps on, its report writer (pose, patch and sightings of every tick),
+/// its pose writer (hello, liveliness: the latest pose every 250 ms), and the watch on the world (a
+/// dead world makes the robot stop with a clear message).
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -12,6 +13,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "escort/core/error.hpp"
 #include "escort/core/mission_params.hpp"
@@ -39,9 +41,6 @@ class RobotLink {
 
   /// @brief Assembles the terrain from escort/terrain. @throws WorldLost after wait_s.
   TerrainMap waitTerrain();
-  /// @brief The next clock sample (in tick order), or nullopt after @p timeout_s. Asserts the pose
-  /// writer's liveliness while it waits. @throws WorldLost when the world has gone.
-  std::optional<msg::Clock> nextClock(double timeout_s);
   /// @brief From now on, every clock sample is handed to @p handler as it arrives, in Fast DDS's
   /// receive thread (the samples already there first, in this thread). A robot that acts in the
   /// thread that received its clock saves a thread hand-off per tick: the waiting main thread's
@@ -57,12 +56,19 @@ class RobotLink {
   /// @brief With lock() held: waits at most @p seconds, or until a handler asked to wake this thread
   /// or threw; rethrows what the handler threw.
   void waitEvent(std::unique_lock<std::mutex>& held, double seconds);
-  /// @brief Announces the robot (pose with HELLO_TICK).
+  /// @brief Waits (at most @p max_s, asserting liveliness) until @p count readers match the report
+  /// writer. A robot says hello once the readers of its reports (the world, the convoy) hear it:
+  /// reports are volatile, and the world starts a robot's first tick on its hello.
+  void waitReportReaders(int count, double max_s);
+  /// @brief Announces the robot (pose with HELLO_TICK); keepAlive() repeats it until the next report.
   void hello(const RobotState& s);
-  /// @brief Keeps liveliness asserted and the world watched while the robot waits for something else.
-  void idle();
-  void publishPose(const RobotState& s, std::uint64_t tick);
-  /// @brief Asserts the pose writer's liveliness if the last write is 250 ms old.
+  /// @brief The robot's report of @p tick on escort/report: its pose @p s, the cells it newly sensed
+  /// and the intruders it saw (both may be empty). keepAlive() repeats the pose on escort/pose.
+  void report(const RobotState& s, std::uint64_t tick, const MapPatch& patch,
+              const std::vector<IntruderSighting>& sightings);
+  /// @brief Rewrites the latest pose (hello or tick pose) on escort/pose if the last write is 250 ms
+  /// old: the MANUAL_BY_TOPIC liveliness and the DEADLINE of the pose topic, and the robot's pose for
+  /// monitors and for a world that starts late.
   void keepAlive();
   /// @brief @throws WorldLost when the world has gone. Never call it under lock(): it reads the
   /// clock reader's status, whose lock Fast DDS holds while the clock handler runs.
@@ -93,7 +99,10 @@ class RobotLink {
   ClockListener clock_listener_{*this};
   std::unique_ptr<dds::Participant> participant_;  // after the listener: deleted before it
   eprosima::fastdds::dds::DataReader *terrain_r_ = nullptr, *clock_r_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* pose_w_ = nullptr;
+  eprosima::fastdds::dds::DataWriter *pose_w_ = nullptr, *report_w_ = nullptr;
+  msg::RobotPose last_pose_;  // the latest hello or tick pose, rewritten by keepAlive()
+  bool have_pose_ = false;
+  std::uint64_t report_seq_ = 0;
   std::chrono::steady_clock::time_point last_assert_, unmatched_since_, started_;
   bool world_seen_ = false;
   bool unmatched_ = false;

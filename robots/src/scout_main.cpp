@@ -1,5 +1,4 @@
 // escort-scout: one scout robot as its own process, calling core's ScoutBrain and nothing else.
-#include <chrono>
 #include <cstdio>
 
 #include "escort/core/cli.hpp"
@@ -27,17 +26,15 @@ int main(int argc, char** argv) {
     const std::string me = "escort-scout-" + std::to_string(id);
     try {
       escort::robots::RobotLink link(escort::dds::resolveDomain(domain), id, wait_s);
-      auto& p = link.participant();
-      auto* report_w = p.writer(p.topic<escort::msg::ReportPubSubType>(escort::dds::topic::kReport));
       const auto map = link.waitTerrain();
       const int n = std::max(params.scouts, id);
       auto brain = std::make_unique<escort::ScoutBrain>(id, escort::initialScoutPose(map, id, n), params, map.width(),
                                                         map.height());
       escort::RobotState state{id, brain->pose(), escort::Behaviour::NONE};
+      link.waitReportReaders(2, 3.0);  // the world and the convoy
       link.hello(state);
       bool joined = false, placed = false, finished = false;
-      auto last_hello = std::chrono::steady_clock::now();
-      std::uint64_t last_tick = escort::msg::HELLO_TICK, seq = 0;
+      std::uint64_t last_tick = escort::msg::HELLO_TICK;
       std::fprintf(stderr, "%s: terrain %d x %d received, announced\n", me.c_str(), map.width(), map.height());
       // One tick, in the thread that received the clock (RobotLink::onClock). Returns true when the
       // mission has finished.
@@ -62,8 +59,7 @@ int main(int argc, char** argv) {
             }
           }
           placed = true;
-          link.hello(state);
-          last_hello = std::chrono::steady_clock::now();
+          link.hello(state);  // keepAlive() repeats it until the world takes the scout in
           return false;
         }
         if (!joined)
@@ -82,9 +78,7 @@ int main(int argc, char** argv) {
           if (pose.robot_id() != escort::kConvoyId) in.scouts.push_back(escort::dds::fromMsg(pose));
         const auto out = brain->step(in);
         state = out.state;
-        auto report = escort::dds::toMsg(id, clock.tick(), seq++, out.patch, out.sightings);
-        if (!report_w->write(&report)) throw escort::Error("DDS: write on escort/report failed");
-        link.publishPose(state, clock.tick());
+        link.report(state, clock.tick(), out.patch, out.sightings);
         return false;
       };
       link.onClock(act);
@@ -92,17 +86,13 @@ int main(int argc, char** argv) {
         escort::robots::RobotLink& link;
         ~StopClock() { link.stopClock(); }
       } stop_clock{link};
-      // This thread keeps the liveliness asserted, repeats the hello and watches the world.
+      // This thread keeps the pose written (liveliness, repeated hellos) and watches the world.
       while (!escort::dds::stopRequested()) {
         {
           auto held = link.lock();
           link.waitEvent(held, 0.1);
           if (finished) break;
-          link.keepAlive();  // under the lock, like the handler's writes (a hello must not follow a pose)
-          if (!joined && std::chrono::steady_clock::now() - last_hello > std::chrono::seconds(1)) {
-            link.hello(state);
-            last_hello = std::chrono::steady_clock::now();
-          }
+          link.keepAlive();  // under the lock: it rewrites the pose the handler last set
         }
         link.checkWorld();
       }

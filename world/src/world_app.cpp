@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
 #include <thread>
@@ -25,7 +26,7 @@ void PoseInbox::expect(std::uint64_t tick, const std::set<int>& ids) {
   tick_ = tick;
   missing_ = ids;
   for (const auto& s : inbox_)
-    if (s.pose.tick() == tick) missing_.erase(s.pose.robot_id());
+    if (!s.from_pose_topic && s.pose.tick() == tick) missing_.erase(s.pose.robot_id());
   if (missing_.empty()) woken_ = true;
 }
 
@@ -49,17 +50,28 @@ void PoseInbox::wake() {
 }
 
 void PoseInbox::on_data_available(fdds::DataReader* reader) {
-  Sample s;
   fdds::SampleInfo info;
   bool wake_up = false;
   {
     std::lock_guard lock(mutex_);
-    while (reader->take_next_sample(&s.pose, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      s.publication = info.publication_handle;
-      if (s.pose.tick() == msg::HELLO_TICK) wake_up = true;
-      if (s.pose.tick() == tick_ && missing_.erase(s.pose.robot_id()) && missing_.empty()) wake_up = true;
-      inbox_.push_back(s);
+    if (reader == report_reader_) {
+      while (reader->take_next_sample(&report_, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        Sample s;
+        s.pose = report_.pose();
+        if (keep_cells_) s.cells = report_.cell_index();
+        if (s.pose.tick() == tick_ && missing_.erase(s.pose.robot_id()) && missing_.empty()) wake_up = true;
+        inbox_.push_back(std::move(s));
+      }
+    } else {
+      Sample s;
+      s.from_pose_topic = true;
+      while (reader->take_next_sample(&s.pose, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        s.publication = info.publication_handle;
+        if (s.pose.tick() == msg::HELLO_TICK) wake_up = true;
+        inbox_.push_back(s);
+      }
     }
     if (wake_up) woken_ = true;
   }
@@ -90,41 +102,41 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   terrain_w_ = p.writer(p.topic<msg::TerrainTilePubSubType>(dds::topic::kTerrain));
   intruders_w_ = p.writer(p.topic<msg::IntrudersPubSubType>(dds::topic::kIntruders));
   status_w_ = p.writer(p.topic<msg::StatusPubSubType>(dds::topic::kStatus));
+  if (!opt_.picture_file.empty()) {  // the picture needs the plan and what was sensed
+    plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
+    watch_.keepCells();
+  }
+  report_r_ = p.reader(p.topic<msg::ReportPubSubType>(dds::topic::kReport), &watch_,
+                       fdds::StatusMask::data_available());
+  watch_.setReportReader(report_r_);
   pose_r_ =
       p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_,
                fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
-  if (!opt_.picture_file.empty()) {  // the picture needs the plan and what was sensed
-    plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
-    patch_r_ = p.reader(p.topic<msg::ReportPubSubType>(dds::topic::kReport));
-  }
 }
 
 WorldApp::~WorldApp() = default;
 
 void WorldApp::drainPoses(std::uint64_t tick, std::map<int, RobotState>* got) {
-  for (const auto& [m, publication] : watch_.take()) {
-    watch_.bind(publication, m.robot_id());
+  for (auto& s : watch_.take()) {
+    const auto& m = s.pose;
     const int id = m.robot_id();
     if (id == kConvoyId) convoy_suspect_.reset();  // alive after all
-    if (m.tick() == msg::HELLO_TICK) {
-      if (!current_.count(id)) joining_[id] = dds::fromMsg(m);
-    } else if (got && m.tick() == tick && current_.count(id)) {
-      (*got)[id] = dds::fromMsg(m);
-    } else if (got && opt_.rate_hz && current_.count(id)) {
-      (*got)[id] = dds::fromMsg(m);  // free-running: the latest pose of each robot
+    if (s.from_pose_topic) {  // a hello, or the pose a robot rewrites for its liveliness
+      watch_.bind(s.publication, id);
+      if (m.tick() == msg::HELLO_TICK && !current_.count(id)) joining_[id] = dds::fromMsg(m);
+      continue;
     }
+    for (auto i : s.cells)
+      if (i < known_.size()) known_.at(i) = 1;
+    if (got && current_.count(id) && (m.tick() == tick || opt_.rate_hz))
+      (*got)[id] = dds::fromMsg(m);  // free-running: the latest pose of each robot
   }
 }
 
-void WorldApp::drainPatches() {
-  if (!patch_r_) return;
-  msg::Report m;
-  fdds::SampleInfo info;
-  while (patch_r_->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
-    if (info.valid_data)
-      for (auto i : m.cell_index())
-        if (i < known_.size()) known_.at(i) = 1;
+void WorldApp::drainPlan() {
+  if (!plan_r_) return;
   msg::Plan plan;
+  fdds::SampleInfo info;
   while (plan_r_->take_next_sample(&plan, &info) == ReturnCode_t::RETCODE_OK)
     if (info.valid_data) {
       plan_.clear();
@@ -160,10 +172,16 @@ void WorldApp::publishClock(std::uint64_t tick, bool finished) {
   c.lockstep(!opt_.rate_hz.has_value());
   c.finished(finished);
   if (!clock_w_->write(&c)) throw Error("DDS: write on escort/clock failed");
-  msg::Intruders in;
-  in.tick(tick);
-  in.intruders(c.intruders());
-  intruders_w_->write(&in);
+  // escort/intruders is for monitors (the robots sense from the clock): skip the copy, the
+  // serialisation and the history work of every tick while nobody listens.
+  fdds::PublicationMatchedStatus matched;
+  intruders_w_->get_publication_matched_status(matched);
+  if (matched.current_count > 0 || finished) {
+    msg::Intruders in;
+    in.tick(tick);
+    in.intruders(c.intruders());
+    intruders_w_->write(&in);
+  }
 }
 
 void WorldApp::publishStatus(std::uint64_t tick, msg::MissionPhase phase, const std::string& report) {
@@ -248,7 +266,8 @@ void WorldApp::finishMission() {
     out << report << "\n";
   }
   if (!opt_.picture_file.empty()) {
-    drainPatches();
+    drainPoses(0, nullptr);  // the last reports' cells
+    drainPlan();
     MissionPicture pic;
     pic.map = &world_.map();
     pic.known = &known_;

@@ -37,19 +37,26 @@ struct WorldOptions {
   bool quiet = false;
 };
 
-/// @brief The world's pose reader listener: takes the poses in Fast DDS's receive thread and wakes
-/// the main thread once per tick, when the last expected pose came (or a hello, or a death), instead
-/// of once per pose: each wake-up of a waiting thread costs two system calls and two context
-/// switches, which the lockstep tick pays for every robot. Also the world's PeerWatch.
+/// @brief The world's listener on escort/report (the robots' pose of every tick) and escort/pose
+/// (hellos, liveliness): takes the samples in Fast DDS's receive thread and wakes the main thread
+/// once per tick, when the last expected report came (or a hello, or a death), instead of once per
+/// sample: each wake-up of a waiting thread costs two system calls and two context switches, which
+/// the lockstep tick pays for every robot. Also the world's PeerWatch.
 class PoseInbox : public dds::PeerWatch {
  public:
   struct Sample {
     msg::RobotPose pose;
-    eprosima::fastrtps::rtps::InstanceHandle_t publication;
+    bool from_pose_topic = false;  ///< a hello or a liveliness pose; else the pose of a report
+    eprosima::fastrtps::rtps::InstanceHandle_t publication;  ///< the pose writer (from_pose_topic)
+    std::vector<std::uint32_t> cells;  ///< the report's newly sensed cells (with keepCells())
   };
-  /// @brief Wake the waiting thread once every robot in @p ids has sent its pose of @p tick.
+  /// @brief The reader of escort/report whose samples this listener receives (else: poses).
+  void setReportReader(eprosima::fastdds::dds::DataReader* reader) { report_reader_ = reader; }
+  /// @brief Keep the reports' cell indices (for the picture of what the team sensed).
+  void keepCells() { keep_cells_ = true; }
+  /// @brief Wake the waiting thread once every robot in @p ids has reported @p tick.
   void expect(std::uint64_t tick, const std::set<int>& ids);
-  /// @brief The poses received since the last call, in arrival order.
+  /// @brief The samples received since the last call, in arrival order.
   std::vector<Sample> take();
   /// @brief Waits at most @p seconds for a wake-up.
   void wait(double seconds);
@@ -69,6 +76,9 @@ class PoseInbox : public dds::PeerWatch {
   std::uint64_t tick_ = msg::HELLO_TICK;
   std::set<int> missing_;
   bool woken_ = false;
+  bool keep_cells_ = false;
+  eprosima::fastdds::dds::DataReader* report_reader_ = nullptr;
+  msg::Report report_;  // reused: its sequences keep their capacity
 };
 
 class WorldApp {
@@ -82,7 +92,7 @@ class WorldApp {
   bool waitForTeam();
   bool collectPoses(std::uint64_t tick, std::map<int, RobotState>& got);
   void drainPoses(std::uint64_t tick, std::map<int, RobotState>* got);
-  void drainPatches();
+  void drainPlan();
   void publishClock(std::uint64_t tick, bool finished);
   void publishStatus(std::uint64_t tick, msg::MissionPhase phase, const std::string& report = "");
   void dropDead();
@@ -96,7 +106,7 @@ class WorldApp {
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataWriter *clock_w_ = nullptr, *terrain_w_ = nullptr, *intruders_w_ = nullptr,
                                      *status_w_ = nullptr;
-  eprosima::fastdds::dds::DataReader *pose_r_ = nullptr, *plan_r_ = nullptr, *patch_r_ = nullptr;
+  eprosima::fastdds::dds::DataReader *pose_r_ = nullptr, *report_r_ = nullptr, *plan_r_ = nullptr;
 
   std::map<int, RobotState> current_;  // roster: pose at tick k-1 (hello pose for a joiner)
   std::map<int, RobotState> joining_;  // hello received, joins at the next tick

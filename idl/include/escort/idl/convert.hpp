@@ -22,8 +22,9 @@ msg::IntruderState toMsg(const IntruderState& s);
 IntruderState fromMsg(const msg::IntruderState& m);
 std::vector<IntruderState> fromMsg(const std::vector<msg::IntruderState>& m);
 
-msg::Report toMsg(int robot_id, std::uint64_t tick, std::uint64_t seq, const MapPatch& p,
-                  const std::vector<IntruderSighting>& s);
+/// @brief A robot's report of tick @p tick: its pose @p s, what it newly sensed and the intruders it saw.
+msg::Report toMsg(const RobotState& s, std::uint64_t tick, std::uint64_t seq, const MapPatch& p,
+                  const std::vector<IntruderSighting>& sightings);
 std::vector<IntruderSighting> sightingsOf(const msg::Report& m);
 
 msg::Plan toMsg(std::uint64_t tick, const PlanResult& p);
