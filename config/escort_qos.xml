@@ -11,7 +11,13 @@
        topic, each sample restarts two timers (liveliness, deadline) in every reader, and each timer
        restart wakes the reader's event thread.
      - writers: a heartbeat every 50 ms (Fast DDS: 3 s), so that a sample lost on a lossy link is
-       repaired within about 50 ms instead of stalling a lockstep tick for seconds.
+       repaired within about 50 ms instead of stalling a lockstep tick for seconds. NACK suppression
+       10 ms (Fast DDS: 0): every reliable send restarts each reader proxy's suppression timer, and
+       in Fast DDS 2.9 restarting an expired timer wakes the event thread, so 0 cost every process
+       one event-thread wake-up per tick (~25 us of CPU on this VM); a running timer is not restarted,
+       so 10 ms means one wake-up per 10 ms. Lockstep mission: 29 -> 21 context switches per tick,
+       CPU -18 %. The price: a NACK for a sample sent less than 10 ms ago is ignored (the reader
+       repeats it after the next heartbeat).
      - keyed topics: unlimited instances (Fast DDS allows 10 by default; a map has more tiles and a
        team more robots).
      - reports (a robot's pose, patch and sightings of a tick): reliable keep-all, so the convoy's
@@ -59,7 +65,7 @@
     <!-- escort/clock: reliable, volatile; keep a few ticks in case a reader lags. -->
     <data_writer profile_name="escort/clock">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_writer>
@@ -71,7 +77,7 @@
 
     <data_writer profile_name="escort/terrain">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
@@ -83,7 +89,7 @@
 
     <data_writer profile_name="escort/intruders">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_writer>
@@ -95,7 +101,7 @@
 
     <data_writer profile_name="escort/pose">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -117,7 +123,7 @@
 
     <data_writer profile_name="escort/report">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability></qos>
     </data_writer>
@@ -129,7 +135,7 @@
 
     <data_writer profile_name="escort/plan">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
@@ -141,7 +147,7 @@
 
     <data_writer profile_name="escort/params">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
@@ -153,7 +159,7 @@
 
     <data_writer profile_name="escort/status">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
