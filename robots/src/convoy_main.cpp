@@ -6,6 +6,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
 #include <map>
+#include <set>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "escort/core/cli.hpp"
 #include "escort/core/convoy.hpp"
 #include "escort/idl/escortPubSubTypes.h"
+#include "escort/idl/watch.hpp"
 #include "robot_link.hpp"
 
 namespace {
@@ -57,15 +59,19 @@ class ReportInbox {
   std::map<std::pair<int, std::uint64_t>, Slot> inbox_;
 };
 
-// Hands the scouts' reports to the convoy as they arrive, in Fast DDS's receive thread. Declared
-// before the RobotLink, so that it outlives the participant that calls it; close() (under the
-// link's lock) ends the deliveries before the convoy's locals go.
-class ReportListener : public fdds::DataReaderListener {
+// Hands the scouts' reports (and, as their pose reader's PeerWatch, their deaths) to the convoy as
+// they come, in Fast DDS's threads. Declared before the RobotLink, so that it outlives the
+// participant that calls it; close() (under the link's lock) ends the deliveries before the
+// convoy's locals go.
+class TeamListener : public escort::dds::PeerWatch {
  public:
-  // `deliver` runs under the link's lock with the reports taken (the convoy's own excluded).
-  void open(escort::robots::RobotLink& link, std::function<void(std::vector<escort::msg::Report>&)> deliver) {
+  // `reports` and `deaths` run under the link's lock.
+  void open(escort::robots::RobotLink& link, fdds::DataReader* report_reader,
+            std::function<void(std::vector<escort::msg::Report>&)> reports, std::function<void()> deaths) {
     link_ = &link;
-    deliver_ = std::move(deliver);
+    report_reader_ = report_reader;
+    reports_ = std::move(reports);
+    deaths_ = std::move(deaths);
   }
   void close() {
     if (!link_) return;
@@ -74,27 +80,38 @@ class ReportListener : public fdds::DataReaderListener {
   }
 
   void on_data_available(fdds::DataReader* reader) override {
-    // The convoy's own report write delivers to this reader in the writing thread, under the lock:
-    // those samples wait for the next call (they are skipped anyway).
-    if (writing || !link_) return;
+    if (!link_) return;  // before open(): the samples wait in the reader
+    fdds::SampleInfo info;
+    if (reader != report_reader_) {  // escort/pose: learn which writer is which robot
+      escort::msg::RobotPose pose;
+      while (reader->take_next_sample(&pose, &info) == ReturnCode_t::RETCODE_OK)
+        if (info.valid_data) bind(info.publication_handle, pose.robot_id());
+      return;
+    }
     std::vector<escort::msg::Report> got;
     escort::msg::Report m;
-    fdds::SampleInfo info;
     while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
-      if (info.valid_data && m.robot_id() != escort::kConvoyId) got.push_back(std::move(m));
+      if (info.valid_data) got.push_back(std::move(m));
     if (got.empty()) return;
     auto held = link_->lock();
-    if (!closed_) deliver_(got);
+    if (!closed_) reports_(got);
   }
-  // True in a thread while the convoy acts (and writes): see on_data_available.
-  static thread_local bool writing;
+  void on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) override {
+    PeerWatch::on_liveliness_changed(reader, status);
+    if (status.not_alive_count_change <= 0 || !link_) return;
+    auto held = link_->lock();
+    if (!closed_) deaths_();
+  }
 
  private:
   escort::robots::RobotLink* link_ = nullptr;
-  std::function<void(std::vector<escort::msg::Report>&)> deliver_;
+  fdds::DataReader* report_reader_ = nullptr;
+  std::function<void(std::vector<escort::msg::Report>&)> reports_;
+  std::function<void()> deaths_;
   bool closed_ = false;
 };
-thread_local bool ReportListener::writing = false;
+
+std::vector<int> watchDead(escort::dds::PeerWatch& watch) { return watch.takeDead(); }
 
 }  // namespace
 
@@ -116,13 +133,16 @@ int main(int argc, char** argv) {
     const auto params = escort::missionParams(config);
     escort::dds::installStopSignals();
     try {
-      ReportListener reports;
-      escort::robots::RobotLink link(escort::dds::resolveDomain(domain), escort::kConvoyId, wait_s);
+      TeamListener team;
+      escort::robots::RobotLink link(escort::dds::resolveDomain(domain), escort::kConvoyId, wait_s, false);
       auto& p = link.participant();
       // The report reader comes first, so that the scouts' report writers have matched it when the
       // world starts the mission (reports are volatile). Until open() it leaves samples in the reader.
-      auto* report_r = p.reader(p.topic<escort::msg::ReportPubSubType>(escort::dds::topic::kReport), &reports,
+      auto* report_r = p.reader(p.topic<escort::msg::ReportPubSubType>(escort::dds::topic::kReport), &team,
                                 fdds::StatusMask::data_available());
+      p.reader(p.topic<escort::msg::RobotPosePubSubType>(escort::dds::topic::kPose), &team,
+               fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed());
+      auto* team_w = p.writer(p.topic<escort::msg::TeamPosesPubSubType>(escort::dds::topic::kTeam));
       auto* params_topic = p.topic<escort::msg::ParamsPubSubType>(escort::dds::topic::kParams);
       auto* params_r = p.reader(params_topic);
       // The convoy echoes the weights in force (transient local), so that escort-ctl get/set see
@@ -134,30 +154,60 @@ int main(int argc, char** argv) {
       const auto map = link.waitTerrain();
       escort::ConvoyBrain brain(map, params);
       escort::RobotState state{escort::kConvoyId, brain.pose(), escort::Behaviour::NONE};
-      // Hello once the world's report reader hears the convoy and the expected scouts' report writers
+      // Hello once the world hears the convoy's team poses and the expected scouts' report writers
       // have matched the convoy's reader (bounded: scouts may come later, and then wait for it).
-      link.waitReportReaders(2, 3.0);  // the world, and the convoy's own reader
+      link.waitReaders(team_w, 1, 3.0);
       for (auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
            !escort::dds::stopRequested() && std::chrono::steady_clock::now() < until;) {
         fdds::SubscriptionMatchedStatus st;
         report_r->get_subscription_matched_status(st);
-        if (st.current_count >= params.scouts + 1) break;  // + its own writer
+        if (st.current_count >= params.scouts) break;
         link.keepAlive();
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
       link.hello(state);
       std::fprintf(stderr, "escort-convoy: terrain %d x %d received, announced\n", map.width(), map.height());
 
-      // The convoy acts on tick k once it holds the clock of k and, in lockstep, the reports of k-1
-      // of every scout the clock names: in the receive thread that brought the last of them (the
-      // clock's or a report's), so that no thread hand-off sits on the tick's critical path. The
-      // main thread only gives up waiting for reports that never come (--report-wait).
+      // Tick k, as DESIGN.md's lockstep: the convoy acts on tick k once it holds the clock of k and
+      // the reports of k-1 of every scout the clock names; then it relays to the world (escort/team)
+      // its own pose of tick k with those of the roster scouts, once their reports of tick k came
+      // (or their liveliness was lost). Both happen in the thread that brought the last sample
+      // needed (the clock's, a report's or a death's), so that no thread hand-off sits on the tick's
+      // critical path; the main thread only gives up on samples that never come (--report-wait).
       ReportInbox inbox;
-      std::optional<escort::msg::Clock> pending;  // the clock the convoy has not acted on yet
+      std::map<int, escort::msg::RobotPose> latest;  // each scout's newest reported pose
+      std::set<int> dead;                             // scouts whose liveliness was lost
+      std::optional<escort::msg::Clock> pending;      // the clock the convoy has not acted on yet
+      struct TeamTick {
+        std::uint64_t tick;
+        std::vector<int> scouts;  // the roster's scouts of that tick
+        bool lockstep;
+        std::chrono::steady_clock::time_point since;
+      };
+      std::optional<TeamTick> relay;  // the team poses not relayed yet
       auto pending_since = std::chrono::steady_clock::now();
       std::uint64_t last_tick = escort::msg::HELLO_TICK, params_revision = 0, last_plan_tick = 0;
       auto last_plan_status = escort::PlanStatus::NO_PATH;
       bool finished = false;
+      auto try_relay = [&](bool give_up) {
+        if (!relay) return;
+        for (int id : watchDead(team)) dead.insert(id);
+        escort::msg::TeamPoses m;
+        m.tick(relay->tick);
+        m.poses().push_back(escort::dds::toMsg(state, relay->tick));
+        for (int id : relay->scouts) {
+          const auto it = latest.find(id);
+          if (it != latest.end() && (it->second.tick() == relay->tick || !relay->lockstep))
+            m.poses().push_back(it->second);
+          else if (relay->lockstep && !give_up && !dead.count(id))
+            return;  // its report's arrival (or its death) calls again
+        }
+        if (give_up)
+          std::fprintf(stderr, "escort-convoy: tick %llu: reports missing from some scouts; relaying what came\n",
+                       static_cast<unsigned long long>(relay->tick));
+        relay.reset();
+        if (!team_w->write(&m)) throw escort::Error("DDS: write on escort/team failed");
+      };
       auto act = [&](bool give_up) {
         const auto& clock = *pending;
         const std::uint64_t k = clock.tick();
@@ -169,10 +219,6 @@ int main(int argc, char** argv) {
         if (give_up)
           std::fprintf(stderr, "escort-convoy: tick %llu: reports of tick %llu missing from some scouts; going on\n",
                        static_cast<unsigned long long>(k), static_cast<unsigned long long>(k - 1));
-        ReportListener::writing = true;
-        struct Reset {
-          ~Reset() { ReportListener::writing = false; }
-        } reset;
         last_tick = k;
         escort::ConvoyInputs in;
         in.tick = static_cast<long>(k);
@@ -191,9 +237,13 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "escort-convoy: new weights (revision %llu) at tick %llu\n",
                          static_cast<unsigned long long>(pm.revision()), static_cast<unsigned long long>(k));
           }
+        TeamTick next{k, {}, clock.lockstep(), std::chrono::steady_clock::now()};
+        for (auto id : clock.roster())
+          if (id != escort::kConvoyId) next.scouts.push_back(id);
         pending.reset();
         const auto out = brain.step(in);
         state = out.state;
+        link.setPose(state, k);
         // escort/plan is for monitors and the world's picture: every 10 ticks and whenever the plan's
         // status changes (walking the whole path for every tick cost the convoy ~8 % of its CPU).
         if (out.plan.status != last_plan_status || k >= last_plan_tick + 10 || k == 0) {
@@ -202,13 +252,23 @@ int main(int argc, char** argv) {
           last_plan_status = out.plan.status;
           last_plan_tick = k;
         }
-        link.report(state, k, {}, {});
+        relay = std::move(next);
+        try_relay(false);
       };
-      reports.open(link, [&](std::vector<escort::msg::Report>& got) {
-        for (auto& m : got) inbox.add(std::move(m));
-        if (pending) act(false);
-      });
-      reports.on_data_available(report_r);  // what came before open()
+      team.open(
+          link, report_r,
+          [&](std::vector<escort::msg::Report>& got) {
+            for (auto& m : got) {
+              const int id = m.robot_id();
+              dead.erase(id);  // alive after all (or restarted)
+              latest[id] = m.pose();
+              inbox.add(std::move(m));
+            }
+            if (pending) act(false);
+            try_relay(false);
+          },
+          [&] { try_relay(false); });
+      team.on_data_available(report_r);  // what came before open()
       link.onClock([&](const escort::msg::Clock& clock) {
         if (finished) return true;
         if (clock.finished()) {
@@ -224,6 +284,7 @@ int main(int argc, char** argv) {
         }
         if (pending)  // free-running: a newer clock replaces one still waiting
           std::fprintf(stderr, "escort-convoy: tick %llu skipped\n", static_cast<unsigned long long>(pending->tick()));
+        if (relay) try_relay(true);  // free-running: the world moved on
         pending = clock;
         pending_since = std::chrono::steady_clock::now();
         act(false);
@@ -231,20 +292,21 @@ int main(int argc, char** argv) {
       });
       struct StopHandlers {  // no handler runs once the locals it uses start to go
         escort::robots::RobotLink& link;
-        ReportListener& reports;
+        TeamListener& team;
         ~StopHandlers() {
           link.stopClock();
-          reports.close();
+          team.close();
         }
-      } stop_handlers{link, reports};
+      } stop_handlers{link, team};
+      const auto patience = std::chrono::duration<double>(report_wait_s);
       while (!escort::dds::stopRequested()) {
         {
           auto held = link.lock();
           link.waitEvent(held, 0.1);
           if (finished) break;
           link.keepAlive();
-          if (pending && std::chrono::steady_clock::now() - pending_since > std::chrono::duration<double>(report_wait_s))
-            act(true);
+          if (pending && std::chrono::steady_clock::now() - pending_since > patience) act(true);
+          if (relay && std::chrono::steady_clock::now() - relay->since > patience) try_relay(true);
         }
         link.checkWorld();
       }

@@ -15,13 +15,13 @@ namespace escort::robots {
 namespace fdds = eprosima::fastdds::dds;
 using SteadyClock = std::chrono::steady_clock;
 
-RobotLink::RobotLink(int domain, int robot_id, double wait_s) : id_(robot_id), wait_s_(wait_s) {
+RobotLink::RobotLink(int domain, int robot_id, double wait_s, bool reports) : id_(robot_id), wait_s_(wait_s) {
   participant_ = std::make_unique<dds::Participant>(domain, dds::robotParticipantName(robot_id));
   auto& p = *participant_;
   terrain_r_ = p.reader(p.topic<msg::TerrainTilePubSubType>(dds::topic::kTerrain));
   clock_r_ = p.reader(p.topic<msg::ClockPubSubType>(dds::topic::kClock));
   pose_w_ = p.writer(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose));
-  report_w_ = p.writer(p.topic<msg::ReportPubSubType>(dds::topic::kReport));
+  if (reports) report_w_ = p.writer(p.topic<msg::ReportPubSubType>(dds::topic::kReport));
   started_ = last_assert_ = SteadyClock::now();
 }
 
@@ -116,11 +116,11 @@ TerrainMap RobotLink::waitTerrain() {
   throw WorldLost("stopped before the terrain arrived");
 }
 
-void RobotLink::waitReportReaders(int count, double max_s) {
+void RobotLink::waitReaders(fdds::DataWriter* writer, int count, double max_s) {
   const auto until = SteadyClock::now() + std::chrono::duration<double>(max_s);
   fdds::PublicationMatchedStatus st;
   while (!dds::stopRequested() && SteadyClock::now() < until) {
-    report_w_->get_publication_matched_status(st);
+    writer->get_publication_matched_status(st);
     if (st.current_count >= count) return;
     keepAlive();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -139,6 +139,11 @@ void RobotLink::report(const RobotState& s, std::uint64_t tick, const MapPatch& 
   auto m = dds::toMsg(s, tick, report_seq_++, patch, sightings);
   if (!report_w_->write(&m)) throw Error("DDS: write on escort/report failed");
   last_pose_ = m.pose();
+}
+
+void RobotLink::setPose(const RobotState& s, std::uint64_t tick) {
+  last_pose_ = dds::toMsg(s, tick);
+  have_pose_ = true;
 }
 
 std::optional<RobotState> RobotLink::poseIn(const msg::Clock& c, int id) {

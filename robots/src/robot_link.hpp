@@ -32,8 +32,9 @@ class WorldLost : public Error {
 
 class RobotLink {
  public:
-  /// @brief Joins @p domain as robot @p robot_id; waits at most @p wait_s for the world.
-  RobotLink(int domain, int robot_id, double wait_s);
+  /// @brief Joins @p domain as robot @p robot_id; waits at most @p wait_s for the world. With
+  /// @p reports, the robot writes escort/report (the scouts).
+  RobotLink(int domain, int robot_id, double wait_s, bool reports);
   ~RobotLink();
 
   dds::Participant& participant() { return *participant_; }
@@ -56,16 +57,20 @@ class RobotLink {
   /// @brief With lock() held: waits at most @p seconds, or until a handler asked to wake this thread
   /// or threw; rethrows what the handler threw.
   void waitEvent(std::unique_lock<std::mutex>& held, double seconds);
-  /// @brief Waits (at most @p max_s, asserting liveliness) until @p count readers match the report
-  /// writer. A robot says hello once the readers of its reports (the world, the convoy) hear it:
-  /// reports are volatile, and the world starts a robot's first tick on its hello.
-  void waitReportReaders(int count, double max_s);
+  /// @brief Waits (at most @p max_s, asserting liveliness) until @p count readers match @p writer.
+  /// A robot says hello once the readers of what it writes every tick hear it (the convoy a scout's
+  /// reports, the world the convoy's team poses): those topics are volatile, and the world starts a
+  /// robot's first tick on its hello.
+  void waitReaders(eprosima::fastdds::dds::DataWriter* writer, int count, double max_s);
+  eprosima::fastdds::dds::DataWriter* reportWriter() { return report_w_; }
   /// @brief Announces the robot (pose with HELLO_TICK); keepAlive() repeats it until the next report.
   void hello(const RobotState& s);
   /// @brief The robot's report of @p tick on escort/report: its pose @p s, the cells it newly sensed
   /// and the intruders it saw (both may be empty). keepAlive() repeats the pose on escort/pose.
   void report(const RobotState& s, std::uint64_t tick, const MapPatch& patch,
               const std::vector<IntruderSighting>& sightings);
+  /// @brief The pose keepAlive() repeats on escort/pose (for a robot that writes no reports).
+  void setPose(const RobotState& s, std::uint64_t tick);
   /// @brief Rewrites the latest pose (hello or tick pose) on escort/pose if the last write is 250 ms
   /// old: the MANUAL_BY_TOPIC liveliness and the DEADLINE of the pose topic, and the robot's pose for
   /// monitors and for a world that starts late.

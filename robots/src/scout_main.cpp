@@ -25,13 +25,13 @@ int main(int argc, char** argv) {
     escort::dds::installStopSignals();
     const std::string me = "escort-scout-" + std::to_string(id);
     try {
-      escort::robots::RobotLink link(escort::dds::resolveDomain(domain), id, wait_s);
+      escort::robots::RobotLink link(escort::dds::resolveDomain(domain), id, wait_s, true);
       const auto map = link.waitTerrain();
       const int n = std::max(params.scouts, id);
       auto brain = std::make_unique<escort::ScoutBrain>(id, escort::initialScoutPose(map, id, n), params, map.width(),
                                                         map.height());
       escort::RobotState state{id, brain->pose(), escort::Behaviour::NONE};
-      link.waitReportReaders(2, 3.0);  // the world and the convoy
+      link.waitReaders(link.reportWriter(), 1, 3.0);  // the convoy
       link.hello(state);
       bool joined = false, placed = false, finished = false;
       std::uint64_t last_tick = escort::msg::HELLO_TICK;

@@ -56,6 +56,12 @@ nlohmann::ordered_json toJson(const msg::RobotPose& m) {
           {"omega", m.omega()},
           {"behaviour", behaviourName(m.behaviour())}};
 }
+nlohmann::ordered_json toJson(const msg::TeamPoses& m) {
+  nlohmann::ordered_json j{{"tick", m.tick()}};
+  j["poses"] = nlohmann::ordered_json::array();
+  for (const auto& p : m.poses()) j["poses"].push_back(toJson(p));
+  return j;
+}
 nlohmann::ordered_json toJson(const msg::Report& m) {
   nlohmann::ordered_json j{
       {"robot_id", m.robot_id()}, {"tick", m.tick()}, {"seq", m.seq()}, {"pose", toJson(m.pose())},

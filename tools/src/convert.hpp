@@ -11,6 +11,7 @@ nlohmann::ordered_json toJson(const msg::Clock& m);
 nlohmann::ordered_json toJson(const msg::Intruders& m);
 nlohmann::ordered_json toJson(const msg::TerrainTile& m);  ///< header only, plus the cell count
 nlohmann::ordered_json toJson(const msg::RobotPose& m);
+nlohmann::ordered_json toJson(const msg::TeamPoses& m);
 nlohmann::ordered_json toJson(const msg::Report& m);  ///< header, cell count and the sightings
 nlohmann::ordered_json toJson(const msg::Plan& m);  ///< header, length and first waypoints
 nlohmann::ordered_json toJson(const msg::Params& m);

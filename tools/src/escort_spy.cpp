@@ -70,6 +70,7 @@ const std::map<std::string, Reader>& readers() {
       {"intruders", makeReader<m::IntrudersPubSubType, m::Intruders>(t::kIntruders)},
       {"pose", makeReader<m::RobotPosePubSubType, m::RobotPose>(t::kPose)},
       {"report", makeReader<m::ReportPubSubType, m::Report>(t::kReport)},
+      {"team", makeReader<m::TeamPosesPubSubType, m::TeamPoses>(t::kTeam)},
       {"plan", makeReader<m::PlanPubSubType, m::Plan>(t::kPlan)},
       {"params", makeReader<m::ParamsPubSubType, m::Params>(t::kParams)},
       {"status", makeReader<m::StatusPubSubType, m::Status>(t::kStatus)},
@@ -135,7 +136,7 @@ class DiscoveryLog : public fdds::DomainParticipantListener {
 int main(int argc, char** argv) {
   return escort::runMain("escort-spy", [&] {
     CLI::App app{
-        "escort-spy: watch and poke escort's DDS topics.\nTopics: clock terrain intruders pose report "
+        "escort-spy: watch and poke escort's DDS topics.\nTopics: clock terrain intruders pose report team "
         "plan params status (the escort/ prefix is optional)."};
     app.require_subcommand(1);
     std::optional<int> domain;

@@ -21,13 +21,11 @@ namespace fdds = eprosima::fastdds::dds;
 using SteadyClock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-void PoseInbox::expect(std::uint64_t tick, const std::set<int>& ids) {
+void PoseInbox::expect(std::uint64_t tick) {
   std::lock_guard lock(mutex_);
   tick_ = tick;
-  missing_ = ids;
   for (const auto& s : inbox_)
-    if (!s.from_pose_topic && s.pose.tick() == tick) missing_.erase(s.pose.robot_id());
-  if (missing_.empty()) woken_ = true;
+    if (s.source == Source::TEAM && s.team_tick == tick) woken_ = true;
 }
 
 std::vector<PoseInbox::Sample> PoseInbox::take() {
@@ -54,18 +52,30 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
   bool wake_up = false;
   {
     std::lock_guard lock(mutex_);
-    if (reader == report_reader_) {
-      while (reader->take_next_sample(&report_, &info) == ReturnCode_t::RETCODE_OK) {
+    if (reader == team_reader_) {
+      msg::TeamPoses m;
+      while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        for (auto& pose : m.poses()) {
+          Sample s;
+          s.source = Source::TEAM;
+          s.pose = std::move(pose);
+          s.team_tick = m.tick();
+          inbox_.push_back(std::move(s));
+        }
+        if (m.tick() == tick_) wake_up = true;
+      }
+    } else if (reader == report_reader_) {
+      msg::Report m;
+      while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
         Sample s;
-        s.pose = report_.pose();
-        if (keep_cells_) s.cells = report_.cell_index();
-        if (s.pose.tick() == tick_ && missing_.erase(s.pose.robot_id()) && missing_.empty()) wake_up = true;
+        s.source = Source::REPORT;
+        s.cells = std::move(m.cell_index());
         inbox_.push_back(std::move(s));
       }
     } else {
       Sample s;
-      s.from_pose_topic = true;
       while (reader->take_next_sample(&s.pose, &info) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
         s.publication = info.publication_handle;
@@ -104,11 +114,11 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   status_w_ = p.writer(p.topic<msg::StatusPubSubType>(dds::topic::kStatus));
   if (!opt_.picture_file.empty()) {  // the picture needs the plan and what was sensed
     plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
-    watch_.keepCells();
+    report_r_ = p.reader(p.topic<msg::ReportPubSubType>(dds::topic::kReport), &watch_,
+                         fdds::StatusMask::data_available());
   }
-  report_r_ = p.reader(p.topic<msg::ReportPubSubType>(dds::topic::kReport), &watch_,
-                       fdds::StatusMask::data_available());
-  watch_.setReportReader(report_r_);
+  team_r_ = p.reader(p.topic<msg::TeamPosesPubSubType>(dds::topic::kTeam), &watch_, fdds::StatusMask::data_available());
+  watch_.setReaders(team_r_, report_r_);
   pose_r_ =
       p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_,
                fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
@@ -116,20 +126,27 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
 
 WorldApp::~WorldApp() = default;
 
-void WorldApp::drainPoses(std::uint64_t tick, std::map<int, RobotState>* got) {
+void WorldApp::drainPoses(std::uint64_t tick, std::map<int, RobotState>* got, bool* team_came) {
   for (auto& s : watch_.take()) {
     const auto& m = s.pose;
     const int id = m.robot_id();
-    if (id == kConvoyId) convoy_suspect_.reset();  // alive after all
-    if (s.from_pose_topic) {  // a hello, or the pose a robot rewrites for its liveliness
-      watch_.bind(s.publication, id);
-      if (m.tick() == msg::HELLO_TICK && !current_.count(id)) joining_[id] = dds::fromMsg(m);
-      continue;
+    switch (s.source) {
+      case PoseInbox::Source::REPORT:
+        for (auto i : s.cells)
+          if (i < known_.size()) known_.at(i) = 1;
+        break;
+      case PoseInbox::Source::POSE:  // a hello, or the pose a robot rewrites for its liveliness
+        if (id == kConvoyId) convoy_suspect_.reset();  // alive after all
+        watch_.bind(s.publication, id);
+        if (m.tick() == msg::HELLO_TICK && !current_.count(id)) joining_[id] = dds::fromMsg(m);
+        break;
+      case PoseInbox::Source::TEAM:
+        if (id == kConvoyId) convoy_suspect_.reset();
+        if (!got || !(s.team_tick == tick || opt_.rate_hz)) break;  // free-running: the latest
+        if (team_came) *team_came = true;
+        if (current_.count(id)) (*got)[id] = dds::fromMsg(m);
+        break;
     }
-    for (auto i : s.cells)
-      if (i < known_.size()) known_.at(i) = 1;
-    if (got && current_.count(id) && (m.tick() == tick || opt_.rate_hz))
-      (*got)[id] = dds::fromMsg(m);  // free-running: the latest pose of each robot
   }
 }
 
@@ -205,7 +222,7 @@ bool WorldApp::waitForTeam() {
   int last_count = -1;
   while (!dds::stopRequested()) {
     watch_.wait(0.05);
-    drainPoses(0, nullptr);
+    drainPoses(0, nullptr, nullptr);
     dropDead();
     const int scouts = static_cast<int>(
         std::count_if(joining_.begin(), joining_.end(), [](auto& kv) { return kv.first != kConvoyId; }));
@@ -232,13 +249,14 @@ bool WorldApp::waitForTeam() {
 }
 
 bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) {
-  // Lockstep: every roster robot's pose of this tick, or its death. Free-running: one period.
+  // Lockstep: the convoy's relay of the team's poses of this tick (escort/team); a roster robot it
+  // does not name did not act (it died, or the convoy gave up on it) and leaves the roster (a live
+  // one announces itself again). Free-running: the latest relay within one period.
   const auto period_end = SteadyClock::now() + std::chrono::duration<double>(opt_.rate_hz ? 1.0 / *opt_.rate_hz : 0.0);
-  std::set<int> expected;
-  for (const auto& [id, s] : current_) expected.insert(id);
-  watch_.expect(tick, expected);
+  watch_.expect(tick);
+  bool team_came = false;
   while (!dds::stopRequested()) {
-    drainPoses(tick, &got);
+    drainPoses(tick, &got, &team_came);
     dropDead();
     if (convoy_suspect_ && SteadyClock::now() - *convoy_suspect_ > std::chrono::seconds(5)) {
       std::fprintf(stderr, "escort-world: the convoy is gone\n");
@@ -249,10 +267,19 @@ bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) 
       std::this_thread::sleep_for(1ms);
       continue;
     }
-    bool all = true;
-    for (const auto& [id, s] : current_)
-      if (!got.count(id)) all = false;
-    if (all) return true;
+    if (team_came) {
+      for (auto it = current_.begin(); it != current_.end();) {
+        if (got.count(it->first) || it->first == kConvoyId) {
+          ++it;
+          continue;
+        }
+        if (!opt_.quiet)
+          std::fprintf(stderr, "escort-world: %s did not act at tick %llu; dropped from the roster\n",
+                       dds::robotParticipantName(it->first).c_str(), static_cast<unsigned long long>(tick));
+        it = current_.erase(it);
+      }
+      return true;
+    }
     watch_.wait(0.02);
   }
   return false;
@@ -266,7 +293,7 @@ void WorldApp::finishMission() {
     out << report << "\n";
   }
   if (!opt_.picture_file.empty()) {
-    drainPoses(0, nullptr);  // the last reports' cells
+    drainPoses(0, nullptr, nullptr);  // the last reports' cells
     drainPlan();
     MissionPicture pic;
     pic.map = &world_.map();

@@ -37,25 +37,29 @@ struct WorldOptions {
   bool quiet = false;
 };
 
-/// @brief The world's listener on escort/report (the robots' pose of every tick) and escort/pose
-/// (hellos, liveliness): takes the samples in Fast DDS's receive thread and wakes the main thread
-/// once per tick, when the last expected report came (or a hello, or a death), instead of once per
-/// sample: each wake-up of a waiting thread costs two system calls and two context switches, which
-/// the lockstep tick pays for every robot. Also the world's PeerWatch.
+/// @brief The world's listener on escort/team (the convoy's relay of the team's poses of every tick),
+/// escort/pose (hellos, liveliness) and, for the picture, escort/report (what the scouts sensed):
+/// takes the samples in Fast DDS's receive thread and wakes the main thread once per tick, when the
+/// team poses of the expected tick came (or a hello, or a death), instead of once per sample: each
+/// wake-up of a waiting thread costs two system calls and two context switches. Also the world's
+/// PeerWatch.
 class PoseInbox : public dds::PeerWatch {
  public:
+  enum class Source { POSE, TEAM, REPORT };
   struct Sample {
-    msg::RobotPose pose;
-    bool from_pose_topic = false;  ///< a hello or a liveliness pose; else the pose of a report
-    eprosima::fastrtps::rtps::InstanceHandle_t publication;  ///< the pose writer (from_pose_topic)
-    std::vector<std::uint32_t> cells;  ///< the report's newly sensed cells (with keepCells())
+    Source source = Source::POSE;
+    msg::RobotPose pose;               ///< POSE, TEAM: a robot's pose
+    std::uint64_t team_tick = 0;       ///< TEAM: the tick relayed
+    eprosima::fastrtps::rtps::InstanceHandle_t publication;  ///< POSE: the pose writer
+    std::vector<std::uint32_t> cells;  ///< REPORT: the newly sensed cells
   };
-  /// @brief The reader of escort/report whose samples this listener receives (else: poses).
-  void setReportReader(eprosima::fastdds::dds::DataReader* reader) { report_reader_ = reader; }
-  /// @brief Keep the reports' cell indices (for the picture of what the team sensed).
-  void keepCells() { keep_cells_ = true; }
-  /// @brief Wake the waiting thread once every robot in @p ids has reported @p tick.
-  void expect(std::uint64_t tick, const std::set<int>& ids);
+  /// @brief The readers of escort/team and escort/report (optional) whose samples this listener receives.
+  void setReaders(eprosima::fastdds::dds::DataReader* team, eprosima::fastdds::dds::DataReader* report) {
+    team_reader_ = team;
+    report_reader_ = report;
+  }
+  /// @brief Wake the waiting thread once the team poses of @p tick came.
+  void expect(std::uint64_t tick);
   /// @brief The samples received since the last call, in arrival order.
   std::vector<Sample> take();
   /// @brief Waits at most @p seconds for a wake-up.
@@ -74,11 +78,8 @@ class PoseInbox : public dds::PeerWatch {
   std::condition_variable cv_;
   std::vector<Sample> inbox_;
   std::uint64_t tick_ = msg::HELLO_TICK;
-  std::set<int> missing_;
   bool woken_ = false;
-  bool keep_cells_ = false;
-  eprosima::fastdds::dds::DataReader* report_reader_ = nullptr;
-  msg::Report report_;  // reused: its sequences keep their capacity
+  eprosima::fastdds::dds::DataReader *team_reader_ = nullptr, *report_reader_ = nullptr;
 };
 
 class WorldApp {
@@ -91,7 +92,7 @@ class WorldApp {
  private:
   bool waitForTeam();
   bool collectPoses(std::uint64_t tick, std::map<int, RobotState>& got);
-  void drainPoses(std::uint64_t tick, std::map<int, RobotState>* got);
+  void drainPoses(std::uint64_t tick, std::map<int, RobotState>* got, bool* team_came);
   void drainPlan();
   void publishClock(std::uint64_t tick, bool finished);
   void publishStatus(std::uint64_t tick, msg::MissionPhase phase, const std::string& report = "");
@@ -106,7 +107,7 @@ class WorldApp {
   std::unique_ptr<dds::Participant> participant_;
   eprosima::fastdds::dds::DataWriter *clock_w_ = nullptr, *terrain_w_ = nullptr, *intruders_w_ = nullptr,
                                      *status_w_ = nullptr;
-  eprosima::fastdds::dds::DataReader *pose_r_ = nullptr, *report_r_ = nullptr, *plan_r_ = nullptr;
+  eprosima::fastdds::dds::DataReader *pose_r_ = nullptr, *team_r_ = nullptr, *report_r_ = nullptr, *plan_r_ = nullptr;
 
   std::map<int, RobotState> current_;  // roster: pose at tick k-1 (hello pose for a joiner)
   std::map<int, RobotState> joining_;  // hello received, joins at the next tick

@@ -25,6 +25,7 @@ inline constexpr const char* kTerrain = "escort/terrain";
 inline constexpr const char* kIntruders = "escort/intruders";
 inline constexpr const char* kPose = "escort/pose";
 inline constexpr const char* kReport = "escort/report";
+inline constexpr const char* kTeam = "escort/team";
 inline constexpr const char* kPlan = "escort/plan";
 inline constexpr const char* kParams = "escort/params";
 inline constexpr const char* kStatus = "escort/status";
