@@ -24,7 +24,11 @@ killed_at() { sed -n "s/^killed escort-scout-$1 (pid [0-9]*) at tick \([0-9]*\)$
 t2=$(killed_at 2) t5=$(killed_at 5)
 [[ -n $t2 ]] && ((t2 >= 150 && t2 < 250)) || fail "scout 2 not killed at tick 150 (got '${t2}')"
 [[ -n $t5 ]] && ((t5 >= 300 && t5 < 400)) || fail "scout 5 not killed at tick 300 (got '${t5}')"
-grep -q "escort-scout-2 lost" "$WORK/logs/escort-world.log" || fail "the world did not drop scout 2"
+# The world drops a dead scout on its lost liveliness, or when the convoy's relay of a tick no longer
+# names it (the convoy saw the liveliness go first); the convoy must not have waited it out.
+grep -qE "escort-scout-2 (lost|did not act)" "$WORK/logs/escort-world.log" || fail "the world did not drop scout 2"
+grep -q "missing from some scouts" "$WORK/logs/escort-convoy.log" &&
+  fail "the convoy waited out a dead scout (--report-wait) instead of seeing its liveliness go"
 grep -q '"outcome": "goal_reached"' "$WORK/r.json" || fail "mission failed"
 [[ -s $WORK/m.png ]] || fail "no picture"
 for pid in $(grep -o 'pid [0-9]*' "$WORK/out.log" | awk '{print $2}'); do

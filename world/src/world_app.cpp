@@ -49,7 +49,7 @@ void PoseInbox::wake() {
 
 void PoseInbox::on_data_available(fdds::DataReader* reader) {
   fdds::SampleInfo info;
-  bool wake_up = false;
+  bool wake_up = false, team_now = false;
   {
     std::lock_guard lock(mutex_);
     if (reader == team_reader_) {
@@ -63,7 +63,7 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
           s.team_tick = m.tick();
           inbox_.push_back(std::move(s));
         }
-        if (m.tick() == tick_) wake_up = true;
+        if (m.tick() == tick_) (on_team_ ? team_now : wake_up) = true;  // the receive thread finishes the tick
       }
     } else if (reader == report_reader_) {
       msg::Report m;
@@ -85,6 +85,7 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
     }
     if (wake_up) woken_ = true;
   }
+  if (team_now && on_team_) on_team_();
   if (wake_up) cv_.notify_one();
 }
 
@@ -249,11 +250,8 @@ bool WorldApp::waitForTeam() {
 }
 
 bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) {
-  // Lockstep: the convoy's relay of the team's poses of this tick (escort/team); a roster robot it
-  // does not name did not act (it died, or the convoy gave up on it) and leaves the roster (a live
-  // one announces itself again). Free-running: the latest relay within one period.
-  const auto period_end = SteadyClock::now() + std::chrono::duration<double>(opt_.rate_hz ? 1.0 / *opt_.rate_hz : 0.0);
-  watch_.expect(tick);
+  // Free-running: the latest relay of the team's poses within one period.
+  const auto period_end = SteadyClock::now() + std::chrono::duration<double>(1.0 / *opt_.rate_hz);
   bool team_came = false;
   while (!dds::stopRequested()) {
     drainPoses(tick, &got, &team_came);
@@ -262,27 +260,51 @@ bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) 
       std::fprintf(stderr, "escort-world: the convoy is gone\n");
       return false;
     }
-    if (opt_.rate_hz) {
-      if (SteadyClock::now() >= period_end) return true;
-      std::this_thread::sleep_for(1ms);
-      continue;
-    }
-    if (team_came) {
-      for (auto it = current_.begin(); it != current_.end();) {
-        if (got.count(it->first) || it->first == kConvoyId) {
-          ++it;
-          continue;
-        }
-        if (!opt_.quiet)
-          std::fprintf(stderr, "escort-world: %s did not act at tick %llu; dropped from the roster\n",
-                       dds::robotParticipantName(it->first).c_str(), static_cast<unsigned long long>(tick));
-        it = current_.erase(it);
-      }
-      return true;
-    }
-    watch_.wait(0.02);
+    if (SteadyClock::now() >= period_end) return true;
+    std::this_thread::sleep_for(1ms);
   }
   return false;
+}
+
+bool WorldApp::teamOf(std::uint64_t tick, std::map<int, RobotState>& got) {
+  // Lockstep: the convoy's relay of the team's poses of this tick (escort/team); a roster robot it
+  // does not name did not act (it died, or the convoy gave up on it) and leaves the roster (a live
+  // one announces itself again).
+  bool team_came = false;
+  drainPoses(tick, &got, &team_came);
+  dropDead();
+  if (!team_came) return false;
+  for (auto it = current_.begin(); it != current_.end();) {
+    if (got.count(it->first) || it->first == kConvoyId) {
+      ++it;
+      continue;
+    }
+    if (!opt_.quiet)
+      std::fprintf(stderr, "escort-world: %s did not act at tick %llu; dropped from the roster\n",
+                   dds::robotParticipantName(it->first).c_str(), static_cast<unsigned long long>(tick));
+    it = current_.erase(it);
+  }
+  return true;
+}
+
+void WorldApp::startTick() {
+  tick_start_ = SteadyClock::now();
+  watch_.expect(k_);  // before the clock: its team poses may come back at once
+  publishClock(k_, false);
+}
+
+void WorldApp::onTeam() {
+  std::lock_guard lock(state_mutex_);
+  if (!fast_ || ended_) return;
+  std::map<int, RobotState> got;
+  if (!teamOf(k_, got)) return;
+  if (!finishTick(k_, got)) {
+    ended_ = true;
+    watch_.wake();
+    return;
+  }
+  ++k_;
+  startTick();
 }
 
 void WorldApp::finishMission() {
@@ -318,6 +340,38 @@ void WorldApp::finishMission() {
   publishStatus(static_cast<std::uint64_t>(world_.metrics().ticks), msg::FINISHED, report);
 }
 
+bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got) {
+  rtt_us_.push_back(std::chrono::duration<double, std::micro>(SteadyClock::now() - tick_start_).count());
+  // Robots in the roster without a pose (free-running start) keep their last one.
+  for (auto& [id, s] : current_)
+    if (auto it = got.find(id); it != got.end()) s = it->second;
+  const RobotState convoy = current_.at(kConvoyId);
+  std::vector<RobotState> scouts;
+  reporters_.clear();
+  for (const auto& [id, s] : current_)
+    if (id != kConvoyId) scouts.push_back(s), reporters_.push_back(id);
+  if (!opt_.rate_hz) {  // in lockstep every roster scout reported this tick
+    reporters_.clear();
+    for (const auto& [id, s] : got)
+      if (id != kConvoyId) reporters_.push_back(id);
+  }
+  trajectory_.push_back(convoy.pose);
+  world_.score(static_cast<long>(k), convoy, scouts);
+  const auto outcome = world_.judge(static_cast<long>(k), convoy);
+  if (outcome != Outcome::RUNNING || k % static_cast<std::uint64_t>(opt_.status_every) == 0)
+    publishStatus(k, outcome == Outcome::RUNNING ? msg::RUNNING : msg::FINISHED);
+  if (!opt_.quiet && k % 100 == 0)
+    std::fprintf(stderr,
+                 "escort-world: tick %5llu  to goal %7.1f  convoy contacts %3ld  scout contacts %4ld  roster %zu\n",
+                 static_cast<unsigned long long>(k), world_.distanceToGoal(convoy.pose),
+                 world_.metrics().convoy_contacts, world_.metrics().scout_contacts, current_.size());
+  if (outcome != Outcome::RUNNING) return false;
+  world_.stepIntruders(convoy, scouts);
+  for (auto& [id, s] : joining_) current_[id] = s;  // joiners act from the next tick
+  joining_.clear();
+  return true;
+}
+
 int WorldApp::run() {
   auto tiles = dds::toTiles(world_.map());
   for (auto& t : tiles)
@@ -329,45 +383,47 @@ int WorldApp::run() {
   current_ = joining_;
   joining_.clear();
   const auto mission_start = SteadyClock::now();
-  std::uint64_t k = 0;
-  for (; !dds::stopRequested(); ++k) {
-    const auto t0 = SteadyClock::now();
-    publishClock(k, false);
-    std::map<int, RobotState> got;
-    if (!collectPoses(k, got)) {
-      if (dds::stopRequested()) break;
-      world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k));  // the convoy process died
-      break;
+  if (opt_.rate_hz) {
+    for (; !dds::stopRequested(); ++k_) {
+      tick_start_ = SteadyClock::now();
+      publishClock(k_, false);
+      std::map<int, RobotState> got;
+      if (!collectPoses(k_, got)) {
+        if (!dds::stopRequested()) world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));  // the convoy died
+        break;
+      }
+      if (!finishTick(k_, got)) break;
     }
-    rtt_us_.push_back(std::chrono::duration<double, std::micro>(SteadyClock::now() - t0).count());
-    // Robots in the roster without a pose (free-running start) keep their last one.
-    for (auto& [id, s] : current_)
-      if (got.count(id)) s = got[id];
-    const RobotState convoy = current_.at(kConvoyId);
-    std::vector<RobotState> scouts;
-    reporters_.clear();
-    for (const auto& [id, s] : current_)
-      if (id != kConvoyId) scouts.push_back(s), reporters_.push_back(id);
-    if (!opt_.rate_hz) {  // in lockstep every roster scout reported this tick
-      reporters_.clear();
-      for (const auto& [id, s] : got)
-        if (id != kConvoyId) reporters_.push_back(id);
+  } else {
+    // Lockstep: the receive thread finishes the ticks (onTeam); this thread takes over what it
+    // could not (team poses that came before they were expected), and watches for a lost convoy.
+    watch_.onTeam([this] { onTeam(); });
+    {
+      std::lock_guard lock(state_mutex_);
+      fast_ = true;
+      startTick();
     }
-    trajectory_.push_back(convoy.pose);
-    world_.score(static_cast<long>(k), convoy, scouts);
-    const auto outcome = world_.judge(static_cast<long>(k), convoy);
-    if (outcome != Outcome::RUNNING || k % static_cast<std::uint64_t>(opt_.status_every) == 0)
-      publishStatus(k, outcome == Outcome::RUNNING ? msg::RUNNING : msg::FINISHED);
-    if (!opt_.quiet && k % 100 == 0)
-      std::fprintf(stderr,
-                   "escort-world: tick %5llu  to goal %7.1f  convoy contacts %3ld  scout contacts %4ld  roster %zu\n",
-                   static_cast<unsigned long long>(k), world_.distanceToGoal(convoy.pose),
-                   world_.metrics().convoy_contacts, world_.metrics().scout_contacts, current_.size());
-    if (outcome != Outcome::RUNNING) break;
-    world_.stepIntruders(convoy, scouts);
-    for (auto& [id, s] : joining_) current_[id] = s;  // joiners act from the next tick
-    joining_.clear();
+    while (!dds::stopRequested()) {
+      watch_.wait(0.02);
+      std::lock_guard lock(state_mutex_);
+      if (ended_) break;
+      std::map<int, RobotState> got;
+      if (teamOf(k_, got)) {
+        if (!finishTick(k_, got)) break;
+        ++k_;
+        startTick();
+        continue;
+      }
+      if (convoy_suspect_ && SteadyClock::now() - *convoy_suspect_ > std::chrono::seconds(5)) {
+        std::fprintf(stderr, "escort-world: the convoy is gone\n");
+        world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));
+        break;
+      }
+    }
+    std::lock_guard lock(state_mutex_);
+    fast_ = false;
   }
+  const std::uint64_t k = k_;
   if (dds::stopRequested() && world_.metrics().outcome == Outcome::RUNNING) {
     std::fprintf(stderr, "escort-world: stopped at tick %llu\n", static_cast<unsigned long long>(k));
     publishClock(k + 1, true);  // tell the robots, and let the sample reach them before leaving
