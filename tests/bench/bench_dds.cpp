@@ -1,5 +1,5 @@
 // escort-bench-dds: the default mission over DDS (escort-launch: world, convoy, 8 scouts in
-// lockstep) against the same mission in one process (MissionRunner), in one run; tick round-trip
+// lockstep) against the same mission in one process (MissionRunner), interleaved in one run; tick round-trip
 // percentiles; resident memory per scout process; and whether 32 scouts complete a mission on this
 // machine. The last line of output is one JSON object.
 #include <algorithm>
@@ -48,16 +48,19 @@ nlohmann::json readJson(const fs::path& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int domain = 90;
+  int domain = 90, runs = 3;
   bool big = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--domain" && i + 1 < argc)
       domain = std::stoi(argv[++i]);
+    else if (a == "--runs" && i + 1 < argc)
+      runs = std::max(1, std::stoi(argv[++i]));
     else if (a == "--no-32")
       big = false;
     else if (a == "--help" || a == "-h") {
-      std::cout << "escort-bench-dds [--domain D] [--no-32]: DDS lockstep vs one process on the default mission,\n"
+      std::cout << "escort-bench-dds [--domain D] [--runs N] [--no-32]: DDS lockstep vs one process on the default\n"
+                   "mission (N DDS runs, default 3, each between two one-process runs; the ratio of the medians),\n"
                    "tick round trip, scout memory, 32 scouts; the last line is a JSON object.\n";
       return 0;
     } else {
@@ -69,9 +72,10 @@ int main(int argc, char** argv) {
   const fs::path work = fs::temp_directory_path() / ("escort-bench-dds-" + std::to_string(getpid()));
   fs::create_directories(work);
 
-  // The one-process baseline: this shared machine's speed drifts within seconds, so the mission
-  // runs twice before and once after the DDS run, and the median is the baseline.
-  std::vector<double> sim_runs;
+  // This shared machine's speed drifts within seconds (single one-process runs vary 0.19-0.44 s), so
+  // the DDS mission runs `runs` times, each between two one-process runs, and the ratio is of the
+  // medians.
+  std::vector<double> sim_runs, dds_runs, dds_walls, rtt50, rtt99;
   nlohmann::json sim_report;
   auto runSim = [&] {
     std::fprintf(stderr, "escort-bench-dds: the default mission in one process ...\n");
@@ -81,26 +85,42 @@ int main(int argc, char** argv) {
     sim_runs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     sim_report = nlohmann::json::parse(sim.report());
   };
-  runSim();
-  runSim();
-
-  std::fprintf(stderr, "escort-bench-dds: the same mission over DDS (escort-launch, 8 scouts) ...\n");
-  const auto t1 = std::chrono::steady_clock::now();
-  const int rc = run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain), "--report",
-                      (work / "dds.json").string(), "--stats", (work / "stats.json").string(), "--rss",
-                      (work / "rss.json").string(), "--logs", (work / "logs8").string()},
-                     work / "launch8.log");
-  const double dds_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  const auto stats = readJson(work / "stats.json");
-  const auto rss = readJson(work / "rss.json");
-  const auto dds_report = readJson(work / "dds.json");
-  runSim();
-  std::sort(sim_runs.begin(), sim_runs.end());
-  const double sim_s = sim_runs[1];
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+  };
+  int rc = 0;
+  bool identical = true;
   double scout_rss = 0;
-  if (rss.is_object())
-    for (const auto& [name, mb] : rss.items())
-      if (name.rfind("escort-scout", 0) == 0) scout_rss = std::max(scout_rss, mb.get<double>());
+  runSim();
+  for (int r = 0; r < runs; ++r) {
+    std::fprintf(stderr, "escort-bench-dds: the same mission over DDS (escort-launch, 8 scouts), run %d of %d ...\n",
+                 r + 1, runs);
+    const auto t1 = std::chrono::steady_clock::now();
+    const int rc1 = run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain), "--report",
+                         (work / "dds.json").string(), "--stats", (work / "stats.json").string(), "--rss",
+                         (work / "rss.json").string(), "--logs", (work / ("logs8-" + std::to_string(r))).string()},
+                        work / "launch8.log");
+    dds_walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+    if (rc1 != 0) rc = rc1;
+    const auto stats = readJson(work / "stats.json");
+    const auto rss = readJson(work / "rss.json");
+    const auto dds_report = readJson(work / "dds.json");
+    if (stats.is_object()) {
+      dds_runs.push_back(stats["mission_s"].get<double>());
+      rtt50.push_back(stats["tick_rtt_p50_us"].get<double>());
+      rtt99.push_back(stats["tick_rtt_p99_us"].get<double>());
+    }
+    if (rss.is_object())
+      for (const auto& [name, mb] : rss.items())
+        if (name.rfind("escort-scout", 0) == 0) scout_rss = std::max(scout_rss, mb.get<double>());
+    runSim();
+    identical = identical && dds_report == sim_report;
+    fs::remove(work / "stats.json");
+    fs::remove(work / "dds.json");
+  }
+  const double sim_s = median(sim_runs), mission_s = median(dds_runs), dds_wall_s = median(dds_walls);
 
   bool completed32 = false;
   double wall32 = 0;
@@ -115,22 +135,26 @@ int main(int argc, char** argv) {
     completed32 = rc32 == 0 && r32.is_object() && r32["outcome"] == "goal_reached";
   }
 
-  const double mission_s = stats.is_object() ? stats["mission_s"].get<double>() : 0.0;
   nlohmann::ordered_json j;
   j["launch_exit_code"] = rc;
-  j["identical_report"] = dds_report == sim_report;
+  j["identical_report"] = identical;
   j["sim_s"] = sim_s;
   j["sim_runs_s"] = sim_runs;
   j["dds_mission_s"] = mission_s;
+  j["dds_runs_s"] = dds_runs;
   j["dds_wall_s"] = dds_wall_s;
   j["dds_over_sim_ratio"] = sim_s > 0 ? mission_s / sim_s : 0.0;
   j["dds_wall_over_sim_ratio"] = sim_s > 0 ? dds_wall_s / sim_s : 0.0;
-  j["tick_rtt_p50_us"] = stats.is_object() ? stats["tick_rtt_p50_us"].get<double>() : 0.0;
-  j["tick_rtt_p99_us"] = stats.is_object() ? stats["tick_rtt_p99_us"].get<double>() : 0.0;
+  j["tick_rtt_p50_us"] = median(rtt50);
+  j["tick_rtt_p99_us"] = median(rtt99);
   j["scout_rss_mb"] = scout_rss;
   j["scouts32_completed"] = completed32;
   j["scouts32_wall_s"] = wall32;
+  const bool ok = rc == 0 && identical && (!big || completed32);
+  if (ok)
+    fs::remove_all(work);
+  else
+    std::fprintf(stderr, "escort-bench-dds: something failed; the logs are in %s\n", work.c_str());
   std::cout << j.dump() << std::endl;
-  fs::remove_all(work);
-  return rc == 0 ? 0 : 1;
+  return ok ? 0 : 1;
 }
