@@ -22,14 +22,15 @@
        team more robots).
      - reports (a robot's pose, patch and sightings of a tick): reliable keep-all, so the convoy's
        belief never misses a cell and the world's lockstep barrier never misses a pose.
-     - escort/clock, escort/team (the lockstep barrier, one sample in flight per tick): positive ACKs
-       disabled (readers send only NACKs; a sample counts as acknowledged after 200 ms, and depth 16
-       keeps it for repair far longer than a lockstep tick). Every reader acknowledged every writer
+     - escort/clock (the lockstep barrier, one sample in flight per tick): positive ACKs disabled
+       (readers send only NACKs; a sample counts as acknowledged after 200 ms, and depth 16 keeps it
+       for repair far longer than a lockstep tick). Every reader acknowledged every writer
        each 5 ms (its heartbeat response), and each ACKNACK wakes a thread at both ends: nine clock
        readers cost the world 1.3 wake-ups a tick. Lockstep mission: -6 % (3 interleaved pairs);
        on a link losing 10 % of the messages the same mission still matches the one-process run.
        Not on reports: keep-all there must hold a sample until the convoy has it, however long the
-       repair takes.
+       repair takes. Not on escort/team: there it made the convoy's exit wait 1 s for acknowledgments
+       that never come, for a gain lost in the noise.
      - terrain, plan, params, status: transient local, so late joiners get the current state.
      - every history: DYNAMIC_REUSABLE memory. Fast DDS's default (PREALLOCATED_WITH_REALLOC) gave the
        keep-all report writer a freshly calloc'ed payload, page faults included, for every sample
@@ -88,12 +89,12 @@
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
-      <qos><disablePositiveAcks><enabled>true</enabled><duration><sec>0</sec><nanosec>200000000</nanosec></duration></disablePositiveAcks><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="escort/team">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
-      <qos><disablePositiveAcks><enabled>true</enabled></disablePositiveAcks><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_reader>
 
     <data_writer profile_name="escort/terrain">
