@@ -1,4 +1,5 @@
 // escort-convoy: the convoy as its own process, calling core's ConvoyBrain and nothing else.
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
@@ -96,11 +97,18 @@ class TeamListener : public escort::dds::PeerWatch {
     auto held = link_->lock();
     if (!closed_) reports_(got);
   }
+  // A death is handed to the main thread: Fast DDS calls this holding locks that the main thread's
+  // own pose writes need (the convoy reads escort/pose too), so taking the link's lock here could
+  // deadlock against keepAlive().
   void on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) override {
     PeerWatch::on_liveliness_changed(reader, status);
     if (status.not_alive_count_change <= 0 || !link_) return;
-    auto held = link_->lock();
-    if (!closed_) deaths_();
+    deaths_pending_ = true;
+    link_->notify();
+  }
+  // With the link's lock held (the main thread): handles the deaths seen since the last call.
+  void handleDeaths() {
+    if (deaths_pending_.exchange(false) && !closed_) deaths_();
   }
 
  private:
@@ -108,6 +116,7 @@ class TeamListener : public escort::dds::PeerWatch {
   fdds::DataReader* report_reader_ = nullptr;
   std::function<void(std::vector<escort::msg::Report>&)> reports_;
   std::function<void()> deaths_;
+  std::atomic<bool> deaths_pending_{false};
   bool closed_ = false;
 };
 
@@ -177,6 +186,7 @@ int main(int argc, char** argv) {
       ReportInbox inbox;
       std::map<int, escort::msg::RobotPose> latest;  // each scout's newest reported pose
       std::set<int> dead;                             // scouts whose liveliness was lost
+      std::set<int> last_roster;                      // the scouts of the last clock acted on
       std::optional<escort::msg::Clock> pending;      // the clock the convoy has not acted on yet
       struct TeamTick {
         std::uint64_t tick;
@@ -238,8 +248,15 @@ int main(int argc, char** argv) {
                          static_cast<unsigned long long>(pm.revision()), static_cast<unsigned long long>(k));
           }
         TeamTick next{k, {}, clock.lockstep(), std::chrono::steady_clock::now()};
+        std::set<int> roster;
         for (auto id : clock.roster())
-          if (id != escort::kConvoyId) next.scouts.push_back(id);
+          if (id != escort::kConvoyId) {
+            next.scouts.push_back(id);
+            roster.insert(id);
+            // The world took it (back) in on a hello: a death seen before is a former incarnation's.
+            if (!last_roster.count(id)) dead.erase(id);
+          }
+        last_roster = std::move(roster);
         pending.reset();
         const auto out = brain.step(in);
         state = out.state;
@@ -305,6 +322,7 @@ int main(int argc, char** argv) {
           link.waitEvent(held, 0.1);
           if (finished) break;
           link.keepAlive();
+          team.handleDeaths();
           if (pending && std::chrono::steady_clock::now() - pending_since > patience) act(true);
           if (relay && std::chrono::steady_clock::now() - relay->since > patience) try_relay(true);
         }

@@ -55,8 +55,10 @@ class RobotLink {
   /// @brief The lock the clock handler runs under: hold it to touch what the handler touches.
   std::unique_lock<std::mutex> lock() { return std::unique_lock<std::mutex>(mutex_); }
   /// @brief With lock() held: waits at most @p seconds, or until a handler asked to wake this thread
-  /// or threw; rethrows what the handler threw.
+  /// or threw, or notify(); rethrows what the handler threw.
   void waitEvent(std::unique_lock<std::mutex>& held, double seconds);
+  /// @brief Wakes the thread in waitEvent() (from any thread, without the lock).
+  void notify() { event_.notify_all(); }
   /// @brief Waits (at most @p max_s, asserting liveliness) until @p count readers match @p writer.
   /// A robot says hello once the readers of what it writes every tick hear it (the convoy a scout's
   /// reports, the world the convoy's team poses): those topics are volatile, and the world starts a

@@ -5,7 +5,6 @@
 /// scores the mission with the same core World the in-process MissionRunner uses.
 #include <chrono>
 #include <condition_variable>
-#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -67,9 +66,6 @@ class PoseInbox : public dds::PeerWatch {
   void wait(double seconds);
   /// @brief Wakes the waiting thread.
   void wake();
-  /// @brief Called (outside this listener's lock, in the receive thread) when the team poses of the
-  /// expected tick arrive: the world finishes its tick right there (see WorldApp::onTeam).
-  void onTeam(std::function<void()> f) { on_team_ = std::move(f); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
@@ -80,7 +76,6 @@ class PoseInbox : public dds::PeerWatch {
  private:
   std::mutex mutex_;
   std::condition_variable cv_;
-  std::function<void()> on_team_;
   std::vector<Sample> inbox_;
   std::uint64_t tick_ = msg::HELLO_TICK;
   bool woken_ = false;
@@ -103,10 +98,6 @@ class WorldApp {
   /// @brief The second half of tick @p tick, the team's poses in @p got: scores, judges, steps the
   /// intruders. Returns false when the mission ended at this tick.
   bool finishTick(std::uint64_t tick, const std::map<int, RobotState>& got);
-  /// @brief Lockstep, in the receive thread that brought the team poses of the current tick:
-  /// finishes it and publishes the next clock, so that no thread hand-off sits on the tick's
-  /// critical path (the main thread only watches for deaths, a lost convoy and stop signals).
-  void onTeam();
   /// @brief Lockstep: starts tick k_ (expects its team poses, publishes its clock).
   void startTick();
   void drainPoses(std::uint64_t tick, std::map<int, RobotState>* got, bool* team_came);
@@ -116,10 +107,7 @@ class WorldApp {
   void dropDead();
   void finishMission();
 
-  std::mutex state_mutex_;  // lockstep: the world's state, shared by the main and the receive thread
-  bool fast_ = false;       // lockstep: the receive thread may finish ticks (onTeam)
-  bool ended_ = false;      // the mission ended at tick k_
-  std::uint64_t k_ = 0;     // the current tick
+  std::uint64_t k_ = 0;  // the current tick
   std::chrono::steady_clock::time_point tick_start_;
   Config config_;
   MissionParams params_;

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Lockstep, the team's poses relayed by the convoy: a scout that stalls (SIGSTOP) past its
+# liveliness lease is dropped without the tick waiting out --report-wait; resumed, it announces
+# itself again and rejoins; a killed scout is dropped the same way; the mission reaches the goal. A
+# long map (8000 rows), so that the mission lasts long enough for all this. (Late joins and restarts
+# are test_late_join_restart's.)
+source "$(dirname "$0")/lib.sh"
+long=(--set map.height=8000 --set mission.max_ticks=20000 --set mission.scouts=2)
+start world "$BIN/escort-world" --scouts 2 "${long[@]}" --report "$WORK/report.json"
+world=${PIDS[-1]}
+start convoy "$BIN/escort-convoy" "${long[@]}"
+start scout1 "$BIN/escort-scout" --id 1 "${long[@]}"
+scout1=${PIDS[-1]}
+start scout2 "$BIN/escort-scout" --id 2 "${long[@]}"
+scout2=${PIDS[-1]}
+"$BIN/escort-spy" wait 300 --timeout 60 >/dev/null || fail "the mission did not reach tick 300"
+
+kill -STOP "$scout2"
+wait_log_re "$WORK/world.log" "escort-scout-2 (lost|did not act)" 20 || fail "the world did not drop the stalled scout 2"
+kill -CONT "$scout2"
+wait_log "$WORK/scout2.log" "dropped from the roster" 20 || fail "scout 2 did not learn it was dropped"
+wait_log_re "$WORK/scout2.log" "in the roster from tick [1-9]" 30 || fail "scout 2 did not rejoin"
+
+kill -KILL "$scout1"
+wait_log_re "$WORK/world.log" "escort-scout-1 (lost|did not act)" 20 || fail "the world did not drop the killed scout 1"
+
+rc=0; wait_pid "$world" 240 || rc=$?
+((rc == 0)) || fail "escort-world exited with $rc"
+grep -q '"outcome": "goal_reached"' "$WORK/report.json" || fail "$(head -5 "$WORK/report.json")"
+# Deaths and stalls are seen through liveliness: the convoy never had to wait a scout out.
+grep -q "missing from some scouts" "$WORK/convoy.log" && fail "the convoy waited out a scout (--report-wait)"
+# Scout 2 ends the mission in the roster (its stall may cost it a second drop, when its participant
+# is removed after its writer: it announces itself again each time).
+last=$(grep "roster" "$WORK/scout2.log" | tail -1)
+[[ $last == *"in the roster from tick"* ]] || fail "scout 2 ended out of the roster: $last"
+echo "scout 2 rejoined $(grep -o 'from tick [0-9]*' "$WORK/scout2.log" | tail -1)"
+echo "ok"
