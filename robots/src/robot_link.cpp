@@ -136,6 +136,7 @@ void RobotLink::hello(const RobotState& s) {
 
 void RobotLink::report(const RobotState& s, std::uint64_t tick, const MapPatch& patch,
                        const std::vector<IntruderSighting>& sightings) {
+  if (!report_w_) throw Error("RobotLink: this robot writes no reports");
   auto m = dds::toMsg(s, tick, report_seq_++, patch, sightings);
   if (!report_w_->write(&m)) throw Error("DDS: write on escort/report failed");
   last_pose_ = m.pose();
