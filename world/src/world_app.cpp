@@ -112,13 +112,15 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   terrain_w_ = p.writer(p.topic<msg::TerrainTilePubSubType>(dds::topic::kTerrain));
   intruders_w_ = p.writer(p.topic<msg::IntrudersPubSubType>(dds::topic::kIntruders));
   status_w_ = p.writer(p.topic<msg::StatusPubSubType>(dds::topic::kStatus));
+  // The listener tells its readers apart by pointer: it is attached once it knows them.
   if (!opt_.picture_file.empty()) {  // the picture needs the plan and what was sensed
     plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
-    report_r_ = p.reader(p.topic<msg::ReportPubSubType>(dds::topic::kReport), &watch_,
-                         fdds::StatusMask::data_available());
+    report_r_ = p.reader(p.topic<msg::ReportPubSubType>(dds::topic::kReport));
   }
-  team_r_ = p.reader(p.topic<msg::TeamPosesPubSubType>(dds::topic::kTeam), &watch_, fdds::StatusMask::data_available());
+  team_r_ = p.reader(p.topic<msg::TeamPosesPubSubType>(dds::topic::kTeam));
   watch_.setReaders(team_r_, report_r_);
+  team_r_->set_listener(&watch_, fdds::StatusMask::data_available());
+  if (report_r_) report_r_->set_listener(&watch_, fdds::StatusMask::data_available());
   pose_r_ =
       p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_,
                fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
