@@ -48,20 +48,13 @@ wait_pid() {  # wait_pid PID SECONDS: waits for PID to exit, returns its exit co
   return 124
 }
 
-wait_log_re() {  # wait_log_re FILE REGEX SECONDS: waits until FILE has a line matching the extended REGEX
-  local file=$1 pattern=$2 secs=$3
+wait_log() {  # wait_log FILE PATTERN SECONDS [GREP-OPTION]: waits until FILE has a line matching PATTERN
+  local file=$1 pattern=$2 secs=$3 opt=${4:--G}
   for _ in $(seq $((secs * 10))); do
-    grep -qE -- "$pattern" "$file" 2>/dev/null && return 0
+    grep -q "$opt" -- "$pattern" "$file" 2>/dev/null && return 0
     sleep 0.1
   done
   return 1
 }
 
-wait_log() {  # wait_log FILE PATTERN SECONDS: waits until FILE has a line matching PATTERN
-  local file=$1 pattern=$2 secs=$3
-  for _ in $(seq $((secs * 10))); do
-    grep -q -- "$pattern" "$file" 2>/dev/null && return 0
-    sleep 0.1
-  done
-  return 1
-}
+wait_log_re() { wait_log "$1" "$2" "$3" -E; }  # the same with an extended regex
