@@ -2,14 +2,12 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
 #include <map>
-#include <set>
 #include <optional>
-#include <thread>
+#include <set>
 #include <vector>
 
 #include "escort/core/cli.hpp"
@@ -120,8 +118,6 @@ class TeamListener : public escort::dds::PeerWatch {
   bool closed_ = false;
 };
 
-std::vector<int> watchDead(escort::dds::PeerWatch& watch) { return watch.takeDead(); }
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -165,15 +161,8 @@ int main(int argc, char** argv) {
       escort::RobotState state{escort::kConvoyId, brain.pose(), escort::Behaviour::NONE};
       // Hello once the world hears the convoy's team poses and the expected scouts' report writers
       // have matched the convoy's reader (bounded: scouts may come later, and then wait for it).
-      link.waitReaders(team_w, 1, 3.0);
-      for (auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
-           !escort::dds::stopRequested() && std::chrono::steady_clock::now() < until;) {
-        fdds::SubscriptionMatchedStatus st;
-        report_r->get_subscription_matched_status(st);
-        if (st.current_count >= params.scouts) break;
-        link.keepAlive();
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      }
+      link.waitMatched(team_w, 1, 3.0);
+      link.waitMatched(report_r, params.scouts, 3.0);
       link.hello(state);
       std::fprintf(stderr, "escort-convoy: terrain %d x %d received, announced\n", map.width(), map.height());
 
@@ -201,7 +190,7 @@ int main(int argc, char** argv) {
       bool finished = false;
       auto try_relay = [&](bool give_up) {
         if (!relay) return;
-        for (int id : watchDead(team)) dead.insert(id);
+        for (int id : team.takeDead()) dead.insert(id);
         escort::msg::TeamPoses m;
         m.tick(relay->tick);
         m.poses().push_back(escort::dds::toMsg(state, relay->tick));

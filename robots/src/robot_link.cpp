@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <thread>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <thread>
 
 #include "escort/idl/escortPubSubTypes.h"
 #include "escort/idl/watch.hpp"
@@ -116,15 +116,32 @@ TerrainMap RobotLink::waitTerrain() {
   throw WorldLost("stopped before the terrain arrived");
 }
 
-void RobotLink::waitReaders(fdds::DataWriter* writer, int count, double max_s) {
+void RobotLink::waitUntil(const std::function<int()>& matched, int count, double max_s) {
   const auto until = SteadyClock::now() + std::chrono::duration<double>(max_s);
-  fdds::PublicationMatchedStatus st;
-  while (!dds::stopRequested() && SteadyClock::now() < until) {
-    writer->get_publication_matched_status(st);
-    if (st.current_count >= count) return;
+  while (!dds::stopRequested() && SteadyClock::now() < until && matched() < count) {
     keepAlive();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+}
+
+void RobotLink::waitMatched(fdds::DataWriter* writer, int count, double max_s) {
+  waitUntil(
+      [writer] {
+        fdds::PublicationMatchedStatus st;
+        writer->get_publication_matched_status(st);
+        return st.current_count;
+      },
+      count, max_s);
+}
+
+void RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {
+  waitUntil(
+      [reader] {
+        fdds::SubscriptionMatchedStatus st;
+        reader->get_subscription_matched_status(st);
+        return st.current_count;
+      },
+      count, max_s);
 }
 
 void RobotLink::hello(const RobotState& s) {

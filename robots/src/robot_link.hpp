@@ -59,11 +59,13 @@ class RobotLink {
   void waitEvent(std::unique_lock<std::mutex>& held, double seconds);
   /// @brief Wakes the thread in waitEvent() (from any thread, without the lock).
   void notify() { event_.notify_all(); }
-  /// @brief Waits (at most @p max_s, asserting liveliness) until @p count readers match @p writer.
-  /// A robot says hello once the readers of what it writes every tick hear it (the convoy a scout's
-  /// reports, the world the convoy's team poses): those topics are volatile, and the world starts a
-  /// robot's first tick on its hello.
-  void waitReaders(eprosima::fastdds::dds::DataWriter* writer, int count, double max_s);
+  /// @brief Waits (at most @p max_s, asserting liveliness) until @p count readers match @p writer,
+  /// or @p count writers match @p reader. A robot says hello once the peers of what it writes or
+  /// reads every tick are matched (the convoy for a scout's reports; the world for the convoy's team
+  /// poses, the scouts for its reports): those topics are volatile, and the world starts a robot's
+  /// first tick on its hello.
+  void waitMatched(eprosima::fastdds::dds::DataWriter* writer, int count, double max_s);
+  void waitMatched(eprosima::fastdds::dds::DataReader* reader, int count, double max_s);
   eprosima::fastdds::dds::DataWriter* reportWriter() { return report_w_; }
   /// @brief Announces the robot (pose with HELLO_TICK); keepAlive() repeats it until the next report.
   void hello(const RobotState& s);
@@ -87,6 +89,8 @@ class RobotLink {
 
  private:
   void drainClock();
+  /// @brief Polls @p matched (the current match count) until it reaches @p count or @p max_s passed.
+  void waitUntil(const std::function<int()>& matched, int count, double max_s);
 
   class ClockListener : public eprosima::fastdds::dds::DataReaderListener {
    public:

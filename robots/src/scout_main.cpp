@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
       auto brain = std::make_unique<escort::ScoutBrain>(id, escort::initialScoutPose(map, id, n), params, map.width(),
                                                         map.height());
       escort::RobotState state{id, brain->pose(), escort::Behaviour::NONE};
-      link.waitReaders(link.reportWriter(), 1, 3.0);  // the convoy
+      link.waitMatched(link.reportWriter(), 1, 3.0);  // the convoy
       link.hello(state);
       bool joined = false, placed = false, finished = false;
       std::uint64_t last_tick = escort::msg::HELLO_TICK;

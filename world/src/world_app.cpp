@@ -333,15 +333,11 @@ bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got)
   for (auto& [id, s] : current_)
     if (auto it = got.find(id); it != got.end()) s = it->second;
   const RobotState convoy = current_.at(kConvoyId);
+  // The scouts that acted (in lockstep, teamOf dropped the others): the convoy fuses their reports.
   std::vector<RobotState> scouts;
   reporters_.clear();
   for (const auto& [id, s] : current_)
     if (id != kConvoyId) scouts.push_back(s), reporters_.push_back(id);
-  if (!opt_.rate_hz) {  // in lockstep every roster scout reported this tick
-    reporters_.clear();
-    for (const auto& [id, s] : got)
-      if (id != kConvoyId) reporters_.push_back(id);
-  }
   trajectory_.push_back(convoy.pose);
   world_.score(static_cast<long>(k), convoy, scouts);
   const auto outcome = world_.judge(static_cast<long>(k), convoy);
@@ -383,8 +379,9 @@ int WorldApp::run() {
     }
   } else {
     // Lockstep: this thread is woken once a tick, when the team poses came (or a hello, or a death).
-    // (Finishing the tick in the receive thread that brought them saved a wake-up a tick, but it
-    // starved that thread's other work: a restarted scout waited seconds for the terrain tiles.)
+    // (Finishing the tick in the receive thread that brought them saved a wake-up a tick, but then a
+    // scout restarted after a kill waited seconds for the terrain in 3 of 6 runs, 0 of 13 this way;
+    // the cause is not known.)
     startTick();
     while (!dds::stopRequested()) {
       watch_.wait(0.02);
