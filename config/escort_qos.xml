@@ -21,7 +21,11 @@
      - keyed topics: unlimited instances (Fast DDS allows 10 by default; a map has more tiles and a
        team more robots).
      - reports (a robot's pose, patch and sightings of a tick): reliable keep-all, so the convoy's
-       belief never misses a cell and the world's lockstep barrier never misses a pose.
+       belief never misses a cell and the world's lockstep barrier never misses a pose. Volatile,
+       said explicitly: a Fast DDS writer's default is transient local, and a transient-local
+       keep-all writer keeps every sample it ever wrote (acknowledged samples are dropped only by
+       volatile ones). Every scout held all its reports (its memory grew ~0.7 KB a tick) and
+       allocated a new cache change for each; volatile: lockstep CPU a tick -10..-30 % (3 pairs).
      - escort/clock (the lockstep barrier, one sample in flight per tick): positive ACKs disabled
        (readers send only NACKs; a sample counts as acknowledged after 200 ms, and depth 16 keeps it
        for repair far longer than a lockstep tick). Every reader acknowledged every writer
@@ -147,12 +151,12 @@
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="escort/report">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_reader>
 
     <data_writer profile_name="escort/plan">
