@@ -15,6 +15,10 @@
 #include <thread>
 #include <vector>
 
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include "escort/core/error.hpp"
 
 #ifndef ESCORT_QOS_DEFAULT
@@ -67,7 +71,40 @@ void loadProfiles() {
     check(DomainParticipantFactory::get_instance()->load_XML_profiles_file(file), "loading QoS profiles " + file);
   });
 }
+// True when this host has no socket bound to UDP port @p port (nor a shared-memory port of that
+// number, live or left by a killed process).
+bool portUnused(unsigned port) {
+  if (port > 65535) return false;
+  if (std::filesystem::exists("/dev/shm/fastrtps_port" + std::to_string(port))) return false;
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return true;  // cannot tell: let Fast DDS find out
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_ANY);
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  ::close(fd);
+  return free;
+}
 }  // namespace
+
+int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters& port, int seed) {
+  // Fast DDS 2.9 gives a new participant the lowest free id, and so a process started after a
+  // SIGKILL gets the dead one's ports. The peers still push into the dead process's shared-memory
+  // port until their health check gives it up: a restarted scout received the terrain 1.4-2.3 s
+  // after it started (5 runs), against 0.3-0.4 s with an id nobody had used (5 runs). Here the
+  // search starts at an id drawn from the process id, and skips ids whose ports are bound or
+  // whose shared-memory port file exists (a live process's, or one left by a killed process).
+  constexpr int kIds = 120;  // ids 0..119 keep both ports inside the domain's range of 250
+  const unsigned base = port.portBase + port.domainIDGain * static_cast<unsigned>(domain);
+  for (int n = 0; n < kIds; ++n) {
+    const int id = (((seed % kIds) + kIds) % kIds + n) % kIds;
+    const unsigned meta = base + port.offsetd1 + port.participantIDGain * static_cast<unsigned>(id);
+    const unsigned user = base + port.offsetd3 + port.participantIDGain * static_cast<unsigned>(id);
+    if (portUnused(meta) && portUnused(user)) return id;
+  }
+  return -1;  // all taken: Fast DDS's own choice
+}
 
 Participant::Participant(int domain, const std::string& name, DomainParticipantListener* listener) : domain_(domain) {
   loadProfiles();
@@ -79,6 +116,8 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
   DomainParticipantQos qos;
   check(factory->get_participant_qos_from_profile(profile, qos), "reading participant profile " + profile);
   qos.name(name);
+  if (qos.wire_protocol().participant_id < 0)  // unless the profile names one
+    qos.wire_protocol().participant_id = pickParticipantId(domain, qos.wire_protocol().port, static_cast<int>(::getpid()));
   if (lossy) {
     // A lossy link for tests: Fast DDS's test UDP transport drops this percentage of the user data
     // (DATA, DATA_FRAG, HEARTBEAT, ACKNACK, GAP) it sends; discovery is spared.

@@ -58,3 +58,7 @@ wait_log() {  # wait_log FILE PATTERN SECONDS [GREP-OPTION]: waits until FILE ha
 }
 
 wait_log_re() { wait_log "$1" "$2" "$3" -E; }  # the same with an extended regex
+
+udp_ports() {  # udp_ports PID: the UDP ports PID has bound (its participant's unicast ports among them)
+  ss -Hulpn 2>/dev/null | awk -v p="pid=$1," 'index($0, p) { n = split($4, a, ":"); print a[n] }' | sort -u
+}

@@ -11,6 +11,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/common/PortParameters.h>
 #include <map>
 #include <memory>
 #include <optional>
@@ -50,6 +51,12 @@ void check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
 /// "escort_participant_udp" when $ESCORT_TRANSPORT is "udp" (no shared memory: separate hosts,
 /// network namespaces, containers). $ESCORT_TRANSPORT=lossy:P (tests) sends over Fast DDS's test
 /// UDP transport, which drops P % of the user-data messages.
+/// @brief A participant id for a new participant on @p domain of this host: the first, from an id
+/// drawn from @p seed, whose unicast ports (by @p port's formula) no socket holds and no Fast DDS
+/// shared-memory port file names; -1 when every id is taken. Never the id of a participant killed
+/// on this host while its shared-memory files remain (Fast DDS would reuse it, see dds.cpp).
+int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters& port, int seed);
+
 class Participant {
  public:
   /// @brief Joins @p domain as @p name. @throws escort::Error when any entity cannot be created.
