@@ -49,7 +49,7 @@ void PoseInbox::wake() {
 
 void PoseInbox::on_data_available(fdds::DataReader* reader) {
   fdds::SampleInfo info;
-  bool wake_up = false;
+  bool wake_up = false, team_now = false;
   {
     std::lock_guard lock(mutex_);
     if (reader == team_reader_) {
@@ -63,7 +63,7 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
           s.team_tick = m.tick();
           inbox_.push_back(std::move(s));
         }
-        if (m.tick() == tick_) wake_up = true;
+        if (m.tick() == tick_) (on_team_ ? team_now : wake_up) = true;
       }
     } else if (reader == report_reader_) {
       msg::Report m;
@@ -85,6 +85,7 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
     }
     if (wake_up) woken_ = true;
   }
+  if (team_now) on_team_();
   if (wake_up) cv_.notify_one();
 }
 
@@ -294,6 +295,20 @@ void WorldApp::startTick() {
   publishClock(k_, false);
 }
 
+void WorldApp::onTeam() {
+  std::lock_guard lock(state_mutex_);
+  if (!fast_ || ended_) return;
+  std::map<int, RobotState> got;
+  if (!teamOf(k_, got)) return;
+  if (!finishTick(k_, got)) {
+    ended_ = true;
+    watch_.wake();
+    return;
+  }
+  ++k_;
+  startTick();
+}
+
 void WorldApp::finishMission() {
   const auto report = reportJson(world_.metrics(), config_.toJson(), params_.seed, params_.scouts);
   if (!opt_.report_file.empty()) {
@@ -378,13 +393,20 @@ int WorldApp::run() {
       if (!finishTick(k_, got)) break;
     }
   } else {
-    // Lockstep: this thread is woken once a tick, when the team poses came (or a hello, or a death).
-    // (Finishing the tick in the receive thread that brought them saved a wake-up a tick, but then a
-    // scout restarted after a kill waited seconds for the terrain in 3 of 6 runs, 0 of 13 this way;
-    // the cause is not known.)
-    startTick();
+    // Lockstep: the receive thread that brings the team poses of a tick finishes it and publishes
+    // the next clock (onTeam): no hand-off to this thread on the tick's critical path. This thread
+    // is woken by hellos and deaths, takes over team poses that came before they were expected, and
+    // watches for a lost convoy.
+    watch_.onTeam([this] { onTeam(); });
+    {
+      std::lock_guard lock(state_mutex_);
+      fast_ = true;
+      startTick();
+    }
     while (!dds::stopRequested()) {
       watch_.wait(0.02);
+      std::lock_guard lock(state_mutex_);
+      if (ended_) break;
       std::map<int, RobotState> got;
       if (teamOf(k_, got)) {
         if (!finishTick(k_, got)) break;
@@ -398,6 +420,8 @@ int WorldApp::run() {
         break;
       }
     }
+    std::lock_guard lock(state_mutex_);
+    fast_ = false;
   }
   const std::uint64_t k = k_;
   if (dds::stopRequested() && world_.metrics().outcome == Outcome::RUNNING) {
