@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
 #include <mutex>
@@ -104,6 +105,12 @@ int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters
     if (portUnused(meta) && portUnused(user)) return id;
   }
   return -1;  // all taken: Fast DDS's own choice
+}
+
+int matchedReaders(DataWriter* writer) {
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  writer->get_publication_matched_status(status);
+  return status.current_count;
 }
 
 Participant::Participant(int domain, const std::string& name, DomainParticipantListener* listener) : domain_(domain) {

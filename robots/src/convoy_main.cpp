@@ -185,7 +185,8 @@ int main(int argc, char** argv) {
       };
       std::optional<TeamTick> relay;  // the team poses not relayed yet
       auto pending_since = std::chrono::steady_clock::now();
-      std::uint64_t last_tick = escort::msg::HELLO_TICK, params_revision = 0, last_plan_tick = 0;
+      std::uint64_t last_tick = escort::msg::HELLO_TICK, params_revision = 0;
+      std::chrono::steady_clock::time_point last_plan_time{};
       auto last_plan_status = escort::PlanStatus::NO_PATH;
       bool finished = false;
       auto try_relay = [&](bool give_up) {
@@ -250,13 +251,18 @@ int main(int argc, char** argv) {
         const auto out = brain.step(in);
         state = out.state;
         link.setPose(state, k);
-        // escort/plan is for monitors and the world's picture: every 10 ticks and whenever the plan's
-        // status changes (walking the whole path for every tick cost the convoy ~8 % of its CPU).
-        if (out.plan.status != last_plan_status || k >= last_plan_tick + 10 || k == 0) {
+        // escort/plan is for monitors and the world's picture: 10 times a second and whenever the
+        // plan's status changes, while anyone listens (and the final plan, below). Walking the whole
+        // path is the costly part: every 10 lockstep ticks it took 22 % of the convoy's CPU on an
+        // 8000-row map (perf), for 200 plans a second that no monitor needs.
+        const auto now = std::chrono::steady_clock::now();
+        if ((out.plan.status != last_plan_status || now - last_plan_time >= std::chrono::milliseconds(100) ||
+             k == 0) &&
+            escort::dds::matchedReaders(plan_w) > 0) {
           auto plan = escort::dds::toMsg(k, brain.fullPlan());
           plan_w->write(&plan);
           last_plan_status = out.plan.status;
-          last_plan_tick = k;
+          last_plan_time = now;
         }
         relay = std::move(next);
         try_relay(false);

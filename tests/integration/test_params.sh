@@ -6,6 +6,11 @@ start world "$BIN/escort-world" --scouts 1 --rate 50
 start convoy "$BIN/escort-convoy"
 start scout1 "$BIN/escort-scout" --id 1 --set mission.scouts=1
 "$BIN/escort-spy" wait 20 --timeout 60 >/dev/null || fail "no tick 20"
+# The plan reaches a monitor (the convoy writes it ~10 times a second while anyone listens).
+"$BIN/escort-spy" echo plan -n 3 --timeout 10 >"$WORK/plans.jsonl" || fail "no plan samples"
+plan_ticks=$(grep -o '"tick":[0-9]*' "$WORK/plans.jsonl" | cut -d: -f2 | tr '\n' ' ')
+read -r p1 p2 p3 <<<"$plan_ticks"
+((p1 < p2 && p2 < p3)) || fail "plan samples not fresh: ticks $plan_ticks"
 "$BIN/escort-ctl" get >"$WORK/before.json" || fail "escort-ctl get found no weights"
 grep -q '"weights.traversability": 0.0' "$WORK/before.json" || fail "$(cat "$WORK/before.json")"
 "$BIN/escort-ctl" set weights.traversability=5 weights.distance_transform=2 || fail "escort-ctl set failed"

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
 #include <thread>
@@ -194,9 +193,7 @@ void WorldApp::publishClock(std::uint64_t tick, bool finished) {
   if (!clock_w_->write(&c)) throw Error("DDS: write on escort/clock failed");
   // escort/intruders is for monitors (the robots sense from the clock): skip the copy, the
   // serialisation and the history work of every tick while nobody listens.
-  fdds::PublicationMatchedStatus matched;
-  intruders_w_->get_publication_matched_status(matched);
-  if (matched.current_count > 0 || finished) {
+  if (dds::matchedReaders(intruders_w_) > 0 || finished) {
     msg::Intruders in;
     in.tick(tick);
     in.intruders(c.intruders());

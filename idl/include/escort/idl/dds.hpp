@@ -57,6 +57,9 @@ void check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
 /// on this host while its shared-memory files remain (Fast DDS would reuse it, see dds.cpp).
 int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters& port, int seed);
 
+/// @brief How many readers @p writer is matched with now.
+int matchedReaders(eprosima::fastdds::dds::DataWriter* writer);
+
 class Participant {
  public:
   /// @brief Joins @p domain as @p name. @throws escort::Error when any entity cannot be created.
