@@ -1,6 +1,9 @@
 #include "escort/idl/dds.hpp"
 
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -8,17 +11,13 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
 #include <mutex>
 #include <thread>
 #include <vector>
-
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include "escort/core/error.hpp"
 
@@ -72,6 +71,7 @@ void loadProfiles() {
     check(DomainParticipantFactory::get_instance()->load_XML_profiles_file(file), "loading QoS profiles " + file);
   });
 }
+
 // True when this host has no socket bound to UDP port @p port (nor a shared-memory port of that
 // number, live or left by a killed process).
 bool portUnused(unsigned port) {
@@ -124,7 +124,8 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
   check(factory->get_participant_qos_from_profile(profile, qos), "reading participant profile " + profile);
   qos.name(name);
   if (qos.wire_protocol().participant_id < 0)  // unless the profile names one
-    qos.wire_protocol().participant_id = pickParticipantId(domain, qos.wire_protocol().port, static_cast<int>(::getpid()));
+    qos.wire_protocol().participant_id =
+        pickParticipantId(domain, qos.wire_protocol().port, static_cast<int>(::getpid()));
   if (lossy) {
     // A lossy link for tests: Fast DDS's test UDP transport drops this percentage of the user data
     // (DATA, DATA_FRAG, HEARTBEAT, ACKNACK, GAP) it sends; discovery is spared.

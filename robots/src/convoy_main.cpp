@@ -256,8 +256,7 @@ int main(int argc, char** argv) {
         // path is the costly part: every 10 lockstep ticks it took 22 % of the convoy's CPU on an
         // 8000-row map (perf), for 200 plans a second that no monitor needs.
         const auto now = std::chrono::steady_clock::now();
-        if ((out.plan.status != last_plan_status || now - last_plan_time >= std::chrono::milliseconds(100) ||
-             k == 0) &&
+        if ((out.plan.status != last_plan_status || now - last_plan_time >= std::chrono::milliseconds(100) || k == 0) &&
             escort::dds::matchedReaders(plan_w) > 0) {
           auto plan = escort::dds::toMsg(k, brain.fullPlan());
           plan_w->write(&plan);

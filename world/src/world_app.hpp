@@ -116,8 +116,8 @@ class WorldApp {
 
   // Lockstep: the receive thread (onTeam) and the main thread both run ticks, one at a time.
   std::mutex state_mutex_;
-  bool fast_ = false;   // onTeam may run ticks
-  bool ended_ = false;  // onTeam finished the mission
+  bool fast_ = false;    // onTeam may run ticks
+  bool ended_ = false;   // onTeam finished the mission
   std::uint64_t k_ = 0;  // the current tick
   std::chrono::steady_clock::time_point tick_start_;
   Config config_;

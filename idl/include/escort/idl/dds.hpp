@@ -3,6 +3,8 @@
 /// @brief The binding of escort's wire contract to Fast DDS: topic names, the QoS profile file,
 /// and an RAII participant (the Fast DDS hello_world example's shape: entities created in order,
 /// deleted with delete_contained_entities()). Linked by world/, robots/ and tools/ only.
+#include <fastdds/rtps/common/PortParameters.h>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -11,7 +13,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/common/PortParameters.h>
 #include <map>
 #include <memory>
 #include <optional>
