@@ -79,8 +79,10 @@ int main(int argc, char** argv) {
   nlohmann::json sim_report;
   auto runSim = [&] {
     std::fprintf(stderr, "escort-bench-dds: the default mission in one process ...\n");
-    const auto t0 = std::chrono::steady_clock::now();
+    // Ticks only, like the DDS run's mission_s (tick 0 to the end): the map and the brains are built
+    // before the clock starts in both (building them is 24 ms here, 90 ms on a cold first run).
     escort::MissionRunner sim(escort::Config{});
+    const auto t0 = std::chrono::steady_clock::now();
     sim.run();
     sim_runs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     sim_report = nlohmann::json::parse(sim.report());
