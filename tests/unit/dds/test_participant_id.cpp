@@ -14,8 +14,10 @@
 
 namespace {
 
-// A domain no test of escort uses, so that no live participant holds its ports.
-constexpr int kDomain = 199;
+// A domain no test of escort uses, so that no live participant holds its ports, and low enough that
+// its ports (32400-32649) lie below Linux's ephemeral range (32768-60999), where any process's
+// sockets could hold one.
+constexpr int kDomain = 100;
 
 unsigned metaPort(const eprosima::fastrtps::rtps::PortParameters& p, int id) {
   return p.portBase + p.domainIDGain * kDomain + p.offsetd1 + p.participantIDGain * id;
