@@ -119,6 +119,7 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   }
   team_r_ = p.reader(p.topic<msg::TeamPosesPubSubType>(dds::topic::kTeam));
   watch_.setReaders(team_r_, report_r_);
+  if (!opt_.rate_hz) watch_.onTeam([this] { onTeam(); });  // lockstep; it acts once run() starts ticks
   team_r_->set_listener(&watch_, fdds::StatusMask::data_available());
   if (report_r_) report_r_->set_listener(&watch_, fdds::StatusMask::data_available());
   pose_r_ =
@@ -394,7 +395,6 @@ int WorldApp::run() {
     // the next clock (onTeam): no hand-off to this thread on the tick's critical path. This thread
     // is woken by hellos and deaths, takes over team poses that came before they were expected, and
     // watches for a lost convoy.
-    watch_.onTeam([this] { onTeam(); });
     {
       std::lock_guard lock(state_mutex_);
       fast_ = true;

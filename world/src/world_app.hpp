@@ -67,7 +67,8 @@ class PoseInbox : public dds::PeerWatch {
   /// @brief Wakes the waiting thread.
   void wake();
   /// @brief Lockstep: called (in Fast DDS's receive thread, no lock of this inbox held) when the team
-  /// poses of the expected tick come, instead of waking the waiting thread. Set before any sample.
+  /// poses of the expected tick come, instead of waking the waiting thread. Set before the listener
+  /// is attached.
   void onTeam(std::function<void()> handler) { on_team_ = std::move(handler); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
