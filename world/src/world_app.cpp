@@ -48,7 +48,7 @@ void PoseInbox::wake() {
 
 void PoseInbox::on_data_available(fdds::DataReader* reader) {
   fdds::SampleInfo info;
-  bool wake_up = false, team_now = false;
+  bool wake_up = false;
   {
     std::lock_guard lock(mutex_);
     if (reader == team_reader_) {
@@ -62,7 +62,7 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
           s.team_tick = m.tick();
           inbox_.push_back(std::move(s));
         }
-        if (m.tick() == tick_) (on_team_ ? team_now : wake_up) = true;
+        if (m.tick() == tick_) wake_up = true;
       }
     } else if (reader == report_reader_) {
       msg::Report m;
@@ -84,7 +84,6 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
     }
     if (wake_up) woken_ = true;
   }
-  if (team_now) on_team_();
   if (wake_up) cv_.notify_one();
 }
 
@@ -119,7 +118,6 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   }
   team_r_ = p.reader(p.topic<msg::TeamPosesPubSubType>(dds::topic::kTeam));
   watch_.setReaders(team_r_, report_r_);
-  if (!opt_.rate_hz) watch_.onTeam([this] { onTeam(); });  // lockstep; it acts once run() starts ticks
   team_r_->set_listener(&watch_, fdds::StatusMask::data_available());
   if (report_r_) report_r_->set_listener(&watch_, fdds::StatusMask::data_available());
   pose_r_ =
@@ -191,7 +189,13 @@ void WorldApp::publishClock(std::uint64_t tick, bool finished) {
   for (const auto& s : world_.intruders()) c.intruders().push_back(dds::toMsg(s));
   c.lockstep(!opt_.rate_hz.has_value());
   c.finished(finished);
+  const auto t0 = SteadyClock::now();
   if (!clock_w_->write(&c)) throw Error("DDS: write on escort/clock failed");
+  // A write is ~0.1 ms, but Fast DDS 2.9's shared-memory transport can block one for seconds right
+  // after a peer was killed or stopped (see the lockstep comment in run()): say so.
+  if (const auto took = SteadyClock::now() - t0; took > 50ms)
+    std::fprintf(stderr, "escort-world: writing the clock of tick %llu took %.0f ms\n",
+                 static_cast<unsigned long long>(tick), std::chrono::duration<double, std::milli>(took).count());
   // escort/intruders is for monitors (the robots sense from the clock): skip the copy, the
   // serialisation and the history work of every tick while nobody listens.
   if (dds::matchedReaders(intruders_w_) > 0 || finished) {
@@ -293,20 +297,6 @@ void WorldApp::startTick() {
   publishClock(k_, false);
 }
 
-void WorldApp::onTeam() {
-  std::lock_guard lock(state_mutex_);
-  if (!fast_ || ended_) return;
-  std::map<int, RobotState> got;
-  if (!teamOf(k_, got)) return;
-  if (!finishTick(k_, got)) {
-    ended_ = true;
-    watch_.wake();
-    return;
-  }
-  ++k_;
-  startTick();
-}
-
 void WorldApp::finishMission() {
   const auto report = reportJson(world_.metrics(), config_.toJson(), params_.seed, params_.scouts);
   if (!opt_.report_file.empty()) {
@@ -391,19 +381,15 @@ int WorldApp::run() {
       if (!finishTick(k_, got)) break;
     }
   } else {
-    // Lockstep: the receive thread that brings the team poses of a tick finishes it and publishes
-    // the next clock (onTeam): no hand-off to this thread on the tick's critical path. This thread
-    // is woken by hellos and deaths, takes over team poses that came before they were expected, and
-    // watches for a lost convoy.
-    {
-      std::lock_guard lock(state_mutex_);
-      fast_ = true;
-      startTick();
-    }
+    // Lockstep: this thread is woken once a tick, when the team poses came (or a hello, or a death).
+    // Not in the receive thread that brought them, although that saved a hand-off a tick (-3..-15 %
+    // a tick, 3 pairs): Fast DDS 2.9 can block a write into a peer that was just SIGKILLed or
+    // SIGSTOPped for seconds (a clock write took 3.3 s right after a kill in test_lockstep_stall_
+    // rejoin), and a receive thread stuck in a write hears nothing, so the world took the convoy
+    // for dead (1 run in 16). Here the main thread waits and the world keeps listening.
+    startTick();
     while (!dds::stopRequested()) {
       watch_.wait(0.02);
-      std::lock_guard lock(state_mutex_);
-      if (ended_) break;
       std::map<int, RobotState> got;
       if (teamOf(k_, got)) {
         if (!finishTick(k_, got)) break;
@@ -417,8 +403,6 @@ int WorldApp::run() {
         break;
       }
     }
-    std::lock_guard lock(state_mutex_);
-    fast_ = false;
   }
   const std::uint64_t k = k_;
   if (dds::stopRequested() && world_.metrics().outcome == Outcome::RUNNING) {

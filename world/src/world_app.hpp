@@ -5,7 +5,6 @@
 /// scores the mission with the same core World the in-process MissionRunner uses.
 #include <chrono>
 #include <condition_variable>
-#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -66,10 +65,6 @@ class PoseInbox : public dds::PeerWatch {
   void wait(double seconds);
   /// @brief Wakes the waiting thread.
   void wake();
-  /// @brief Lockstep: called (in Fast DDS's receive thread, no lock of this inbox held) when the team
-  /// poses of the expected tick come, instead of waking the waiting thread. Set before the listener
-  /// is attached.
-  void onTeam(std::function<void()> handler) { on_team_ = std::move(handler); }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
@@ -84,7 +79,6 @@ class PoseInbox : public dds::PeerWatch {
   std::uint64_t tick_ = msg::HELLO_TICK;
   bool woken_ = false;
   eprosima::fastdds::dds::DataReader *team_reader_ = nullptr, *report_reader_ = nullptr;
-  std::function<void()> on_team_;
 };
 
 class WorldApp {
@@ -105,9 +99,6 @@ class WorldApp {
   bool finishTick(std::uint64_t tick, const std::map<int, RobotState>& got);
   /// @brief Lockstep: starts tick k_ (expects its team poses, publishes its clock).
   void startTick();
-  /// @brief Lockstep, in the receive thread that brought the team poses of tick k_: finishes it and
-  /// starts the next.
-  void onTeam();
   void drainPoses(std::uint64_t tick, std::map<int, RobotState>* got, bool* team_came);
   void drainPlan();
   void publishClock(std::uint64_t tick, bool finished);
@@ -115,10 +106,6 @@ class WorldApp {
   void dropDead();
   void finishMission();
 
-  // Lockstep: the receive thread (onTeam) and the main thread both run ticks, one at a time.
-  std::mutex state_mutex_;
-  bool fast_ = false;    // onTeam may run ticks
-  bool ended_ = false;   // onTeam finished the mission
   std::uint64_t k_ = 0;  // the current tick
   std::chrono::steady_clock::time_point tick_start_;
   Config config_;
