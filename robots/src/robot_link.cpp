@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <thread>
@@ -125,13 +124,7 @@ void RobotLink::waitUntil(const std::function<int()>& matched, int count, double
 }
 
 void RobotLink::waitMatched(fdds::DataWriter* writer, int count, double max_s) {
-  waitUntil(
-      [writer] {
-        fdds::PublicationMatchedStatus st;
-        writer->get_publication_matched_status(st);
-        return st.current_count;
-      },
-      count, max_s);
+  waitUntil([writer] { return dds::matchedReaders(writer); }, count, max_s);
 }
 
 void RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {

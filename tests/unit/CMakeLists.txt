@@ -15,5 +15,6 @@ target_link_libraries(test_core PRIVATE escort::opencv)
 target_link_libraries(test_core PRIVATE nlohmann_json::nlohmann_json)
 
 # The DDS binding's own pieces (no participant needed).
-escort_add_unit_test(test_dds dds/test_tid_cache.cpp dds/test_participant_id.cpp)
+escort_add_unit_test(test_dds dds/test_tid_cache.cpp dds/test_participant_id.cpp dds/test_qos_profiles.cpp)
 target_link_libraries(test_dds PRIVATE escort::dds)
+target_compile_definitions(test_dds PRIVATE ESCORT_QOS_FILE_FOR_TESTS="${ESCORT_CONFIG_DIR}/escort_qos.xml")

@@ -46,12 +46,6 @@ std::string qosFile();
 /// @brief Throws escort::Error naming @p what when @p rc is not RETCODE_OK.
 void check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
 
-/// @brief One DomainParticipant with one publisher and one subscriber, owned for its lifetime.
-///
-/// Loads the QoS profiles once per process. The participant profile is "escort_participant", or
-/// "escort_participant_udp" when $ESCORT_TRANSPORT is "udp" (no shared memory: separate hosts,
-/// network namespaces, containers). $ESCORT_TRANSPORT=lossy:P (tests) sends over Fast DDS's test
-/// UDP transport, which drops P % of the user-data messages.
 /// @brief A participant id for a new participant on @p domain of this host: the first, from an id
 /// drawn from @p seed, whose unicast ports (by @p port's formula) no socket holds and no Fast DDS
 /// shared-memory port file names; -1 when every id is taken. Never the id of a participant killed
@@ -61,6 +55,12 @@ int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters
 /// @brief How many readers @p writer is matched with now.
 int matchedReaders(eprosima::fastdds::dds::DataWriter* writer);
 
+/// @brief One DomainParticipant with one publisher and one subscriber, owned for its lifetime.
+///
+/// Loads the QoS profiles once per process. The participant profile is "escort_participant", or
+/// "escort_participant_udp" when $ESCORT_TRANSPORT is "udp" (no shared memory: separate hosts,
+/// network namespaces, containers). $ESCORT_TRANSPORT=lossy:P (tests) sends over Fast DDS's test
+/// UDP transport, which drops P % of the user-data messages.
 class Participant {
  public:
   /// @brief Joins @p domain as @p name. @throws escort::Error when any entity cannot be created.
