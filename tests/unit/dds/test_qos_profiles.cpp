@@ -1,9 +1,8 @@
 // config/escort_qos.xml: the writer settings whose loss would go unnoticed by the process tests
 // (they change memory and failure modes, not results).
-#include <gtest/gtest.h>
-
 #include <fastrtps/attributes/PublisherAttributes.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <gtest/gtest.h>
 
 namespace xml = eprosima::fastrtps::xmlparser;
 
