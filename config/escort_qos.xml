@@ -27,13 +27,15 @@
        volatile ones). Every scout held all its reports (its memory grew ~0.7 KB a tick) and
        allocated a new cache change for each; volatile: lockstep CPU a tick -10..-30 % (3 pairs).
      - escort/clock (the lockstep barrier, one sample in flight per tick): positive ACKs disabled
-       (readers send only NACKs; a sample counts as acknowledged after 10 s, and depth 16 keeps it
-       for repair far longer than a lockstep tick). That long because Fast DDS 2.9 asserts (and
-       Debian's build aborts) when a write's synchronous delivery takes longer than this duration
+       (readers send only NACKs; a sample counts as acknowledged after 2 s, and depth 16 keeps it
+       for repair far longer than a lockstep tick). 2 s because Fast DDS 2.9 asserts (and Debian's
+       build aborts) when a write's synchronous delivery takes longer than this duration
        (StatefulWriter::unsent_change_added_to_history, `interval.count() >= 0`): with 200 ms the
-       world died so once in CI, writing a clock just after a kill, and a clock write right after
-       a kill has been seen to take 3.3 s. 10 s, 2 s, 1 s and 200 ms measured the same (mission
-       and exit).
+       world died so once in CI, writing a clock just after a kill. Not longer: while samples are
+       unacknowledged the writer heartbeats every reader, a just-killed one included, and each send
+       into a dead peer's shared-memory port can stall ~1 s; with 10 s the world lost the convoy
+       after a kill in 2 runs (CI and the stall test), with 2 s in none of 20. 2 s, 1 s and 200 ms
+       measured the same (mission and exit).
        Every reader acknowledged every writer
        each 5 ms (its heartbeat response), and each ACKNACK wakes a thread at both ends: nine clock
        readers cost the world 1.3 wake-ups a tick. Lockstep mission: -6 % (3 interleaved pairs);
@@ -86,7 +88,7 @@
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
       <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
-      <qos><disablePositiveAcks><enabled>true</enabled><duration><sec>10</sec><nanosec>0</nanosec></duration></disablePositiveAcks><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><disablePositiveAcks><enabled>true</enabled><duration><sec>2</sec><nanosec>0</nanosec></duration></disablePositiveAcks><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="escort/clock">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>

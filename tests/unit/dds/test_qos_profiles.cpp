@@ -26,9 +26,11 @@ TEST(QosProfiles, reportsAreVolatileKeepAll) {
 }
 
 // Without positive ACKs Fast DDS 2.9 aborts (assertion) when a write's delivery outlasts the keep
-// duration, and right after a kill a clock write has taken 3.3 s.
-TEST(QosProfiles, clockKeepDurationOutlastsASlowWrite) {
+// duration (200 ms killed the world once); longer than a few seconds keeps heartbeats flowing into
+// just-killed peers (10 s lost the convoy after kills).
+TEST(QosProfiles, clockKeepDurationIsAFewSeconds) {
   const auto w = writerProfile("escort/clock");
   ASSERT_TRUE(w.qos.m_disablePositiveACKs.enabled);
-  EXPECT_GE(w.qos.m_disablePositiveACKs.duration.seconds, 10);
+  EXPECT_GE(w.qos.m_disablePositiveACKs.duration.seconds, 2);
+  EXPECT_LE(w.qos.m_disablePositiveACKs.duration.seconds, 5);
 }
