@@ -53,28 +53,27 @@ std::vector<Cell> ConvoyBrain::escapeRoute(Cell from) const {
   return {};
 }
 
-ConvoyOutputs ConvoyBrain::step(const ConvoyInputs& in) {
-  ConvoyOutputs out;
+void ConvoyBrain::prepare(const ConvoyInputs& in) {
   const auto t0 = SteadyClock::now();
   const auto& terrain = *in.terrain;
-  const Cell here = cellAt(pose_.x, pose_.y);
-  // Own sensing: terrain and intruders within r_convoy, in line of sight.
+  // Own terrain sensing within r_convoy, in line of sight (the intruders: step()).
   {
-    const auto& seen = sensor_.sense(terrain, here, p_.r_convoy);
+    const auto& seen = sensor_.sense(terrain, cellAt(pose_.x, pose_.y), p_.r_convoy);
     std::vector<std::uint32_t> cells;
     std::vector<std::uint8_t> values;
     for (auto i : seen)
       if (!belief_.known(i)) cells.push_back(i), values.push_back(terrain.at(i));
     belief_.applyPatch(cells, values);
-    std::vector<IntruderSighting> own;
-    for (const auto& intr : *in.intruders) {
-      if (std::hypot(intr.x - pose_.x, intr.y - pose_.y) > p_.r_convoy) continue;
-      const Cell c = cellAt(intr.x, intr.y);
-      if (terrain.inside(c) && lineOfSight(terrain, here, c)) own.push_back({intr.id, intr.x, intr.y});
-    }
-    belief_.applySightings(in.tick, own);
   }
-  const auto t1 = SteadyClock::now();
+  timing_ = {us(t0, SteadyClock::now()), 0, 0, 0};
+  changed_cells_ = 0;
+  fuse(in);
+  replan(in.tick);
+  prepared_ = in.tick;
+}
+
+void ConvoyBrain::fuse(const ConvoyInputs& in) {
+  const auto t0 = SteadyClock::now();
   // The scouts' reports of the previous tick.
   for (const auto& r : in.reports) {
     belief_.applyPatch(r.patch.cells, r.patch.values);
@@ -84,17 +83,53 @@ ConvoyOutputs ConvoyBrain::step(const ConvoyInputs& in) {
     belief_.setWeights(*in.weights);
     planner_->weightsChanged();
   }
-  const auto t2 = SteadyClock::now();
-  belief_.update(in.tick);
+  timing_.fusion_us += us(t0, SteadyClock::now());
+}
+
+void ConvoyBrain::replan(long tick) {
+  const auto t0 = SteadyClock::now();
+  belief_.update(tick);
   const auto changes = belief_.takeChanges();
-  out.changed_cells = changes.size();
-  const auto t3 = SteadyClock::now();
-  planner_->moveStart(here);
+  changed_cells_ += changes.size();
+  const auto t1 = SteadyClock::now();
+  planner_->moveStart(cellAt(pose_.x, pose_.y));
   planner_->cellsChanged(changes);
   // Moving v_convoy cells along the polyline of cell centres takes at most ceil(v_convoy) steps.
-  out.plan = planner_->plan(static_cast<std::size_t>(std::ceil(p_.v_convoy)) + 1);
-  const auto t4 = SteadyClock::now();
-  timing_ = {us(t0, t1), us(t1, t2), us(t2, t3), us(t3, t4)};
+  plan_ = planner_->plan(static_cast<std::size_t>(std::ceil(p_.v_convoy)) + 1);
+  const auto t2 = SteadyClock::now();
+  timing_.danger_us += us(t0, t1);
+  timing_.planning_us += us(t1, t2);
+}
+
+ConvoyOutputs ConvoyBrain::step(const ConvoyInputs& in) {
+  ConvoyOutputs out;
+  if (prepared_ != in.tick) {
+    prepare(in);
+  } else if (!in.reports.empty() || in.weights) {  // came after prepare()
+    fuse(in);
+    replan(in.tick);
+  }
+  const auto t0 = SteadyClock::now();
+  const auto& terrain = *in.terrain;
+  const Cell here = cellAt(pose_.x, pose_.y);
+  // Own intruder sensing within r_convoy, in line of sight: the newest sightings (tick k) of the
+  // intruders it sees, whatever the scouts reported of them at k-1. The danger layer and the plan
+  // are repaired again only when it saw one.
+  std::vector<IntruderSighting> own;
+  for (const auto& intr : *in.intruders) {
+    if (std::hypot(intr.x - pose_.x, intr.y - pose_.y) > p_.r_convoy) continue;
+    const Cell c = cellAt(intr.x, intr.y);
+    if (terrain.inside(c) && lineOfSight(terrain, here, c)) own.push_back({intr.id, intr.x, intr.y});
+  }
+  timing_.sensing_us += us(t0, SteadyClock::now());
+  if (!own.empty()) {
+    belief_.applySightings(in.tick, own);
+    replan(in.tick);
+  }
+  prepared_.reset();
+  out.plan = plan_;
+  out.changed_cells = changed_cells_;
+  changed_cells_ = 0;
 
   // Follow the plan: advance v_convoy cells along the polyline of cell centres.
   const double gx = goal_.x + 0.5, gy = goal_.y + 0.5;

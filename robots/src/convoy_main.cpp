@@ -189,6 +189,37 @@ int main(int argc, char** argv) {
       std::chrono::steady_clock::time_point last_plan_time{};
       auto last_plan_status = escort::PlanStatus::NO_PATH;
       bool finished = false;
+      // Operator weights (escort/params): the newest revision, if it is new.
+      auto takeWeights = [&](std::uint64_t k) {
+        std::optional<escort::CostWeights> weights;
+        escort::msg::Params pm;
+        fdds::SampleInfo info;
+        while (params_r->take_next_sample(&pm, &info) == ReturnCode_t::RETCODE_OK)
+          if (info.valid_data && pm.revision() > params_revision) {
+            params_revision = pm.revision();
+            weights = escort::dds::fromMsg(pm);
+            params_w->write(&pm);
+            std::fprintf(stderr, "escort-convoy: new weights (revision %llu) at tick %llu\n",
+                         static_cast<unsigned long long>(pm.revision()), static_cast<unsigned long long>(k));
+          }
+        return weights;
+      };
+      // Lockstep: once the team poses of tick k are relayed, the convoy holds every report of tick
+      // k the world will name in the clock of k+1 (the world drops a roster scout the relay does not
+      // name), so it fuses them and repairs its plan now, while the world steps: the clock of k+1
+      // then only adds the intruders the convoy itself sees (ConvoyBrain::prepare). The
+      // scouts whose reports it fused count as complete for tick k+1.
+      std::set<int> prepared_with;
+      auto prepare = [&](std::uint64_t k, const std::vector<int>& scouts) {
+        escort::ConvoyInputs in;
+        in.tick = static_cast<long>(k + 1);
+        in.terrain = &map.cells;
+        in.reports = inbox.take(scouts, k, false);
+        in.weights = takeWeights(k + 1);
+        prepared_with.clear();
+        for (const auto& r : in.reports) prepared_with.insert(r.scout_id);
+        brain.prepare(in);
+      };
       auto try_relay = [&](bool give_up) {
         if (!relay) return;
         for (int id : team.takeDead()) dead.insert(id);
@@ -205,8 +236,14 @@ int main(int argc, char** argv) {
         if (give_up)
           std::fprintf(stderr, "escort-convoy: tick %llu: reports missing from some scouts; relaying what came\n",
                        static_cast<unsigned long long>(relay->tick));
+        const auto done = std::move(*relay);
         relay.reset();
         if (!team_w->write(&m)) throw escort::Error("DDS: write on escort/team failed");
+        if (done.lockstep && !finished) {
+          std::vector<int> relayed;
+          for (std::size_t i = 1; i < m.poses().size(); ++i) relayed.push_back(m.poses()[i].robot_id());
+          prepare(done.tick, relayed);
+        }
       };
       auto act = [&](bool give_up) {
         const auto& clock = *pending;
@@ -215,7 +252,8 @@ int main(int argc, char** argv) {
         const std::vector<int> reporters(clock.reporters().begin(), clock.reporters().end());
         if (clock.lockstep() && k > 0 && !give_up)
           for (int id : reporters)
-            if (!inbox.complete(id, k - 1)) return;  // a report's arrival calls again
+            if (!inbox.complete(id, k - 1) && !(brain.preparedTick() == static_cast<long>(k) && prepared_with.count(id)))
+              return;  // a report's arrival calls again
         if (give_up)
           std::fprintf(stderr, "escort-convoy: tick %llu: reports of tick %llu missing from some scouts; going on\n",
                        static_cast<unsigned long long>(k), static_cast<unsigned long long>(k - 1));
@@ -225,18 +263,9 @@ int main(int argc, char** argv) {
         in.terrain = &map.cells;
         const auto intruders = escort::dds::fromMsg(clock.intruders());
         in.intruders = &intruders;
+        // What prepare() did not fuse (all of it, unless the convoy prepared this tick).
         in.reports = k == 0 ? std::vector<escort::ScoutReport>{} : inbox.take(reporters, k - 1, !clock.lockstep());
-        // Operator weights (escort/params): the newest revision.
-        escort::msg::Params pm;
-        fdds::SampleInfo info;
-        while (params_r->take_next_sample(&pm, &info) == ReturnCode_t::RETCODE_OK)
-          if (info.valid_data && pm.revision() > params_revision) {
-            params_revision = pm.revision();
-            in.weights = escort::dds::fromMsg(pm);
-            params_w->write(&pm);
-            std::fprintf(stderr, "escort-convoy: new weights (revision %llu) at tick %llu\n",
-                         static_cast<unsigned long long>(pm.revision()), static_cast<unsigned long long>(k));
-          }
+        in.weights = takeWeights(k);
         TeamTick next{k, {}, clock.lockstep(), std::chrono::steady_clock::now()};
         std::set<int> roster;
         for (auto id : clock.roster())

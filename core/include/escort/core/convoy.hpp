@@ -44,8 +44,20 @@ class ConvoyBrain {
  public:
   ConvoyBrain(const TerrainMap& map_shape, const MissionParams& params);
 
-  /// @brief Fuses, replans and moves one tick.
+  /// @brief Fuses, replans and moves one tick. Calls prepare(@p in) first unless it was called for
+  /// this tick; then fuses what @p in brings besides (its own sightings of the intruders, and
+  /// reports or weights that came after prepare()), replans if that changed the belief, and moves.
   ConvoyOutputs step(const ConvoyInputs& in);
+
+  /// @brief The part of tick @p in.tick that needs no intruder state: the convoy's own terrain
+  /// sensing, the scouts' reports (@p in.reports) and new weights, the danger layer, the repaired
+  /// plan. A distributed convoy calls it as soon as it holds the scouts' reports of tick k-1, while
+  /// the world is still stepping to tick k, and step() only adds its own intruder sightings: the
+  /// heaviest part of its tick no longer waits for the clock. @p in.intruders is not read.
+  /// step() does the same when it was not called: both orders give the same result.
+  void prepare(const ConvoyInputs& in);
+  /// @brief The tick prepare() was last called for and step() has not finished yet, if any.
+  std::optional<long> preparedTick() const { return prepared_; }
 
   /// @brief The whole plan of the last step (walked on demand: publishing and pictures need it,
   /// moving does not).
@@ -74,7 +86,15 @@ class ConvoyBrain {
   BeliefMap belief_;
   FootprintSensor sensor_;
   std::unique_ptr<DStarLite> planner_;
+  /// @brief Fuses the reports and weights of @p in.
+  void fuse(const ConvoyInputs& in);
+  /// @brief belief_.update(tick) and the plan repaired from its changes.
+  void replan(long tick);
+
   Timing timing_;
+  std::optional<long> prepared_;  ///< the tick prepare() ran for, until step() finishes it
+  PlanResult plan_;               ///< the plan of the last replan()
+  std::size_t changed_cells_ = 0; ///< cells whose cost changed since the last step()
   bool arrived_ = false;
 };
 
