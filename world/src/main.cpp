@@ -33,8 +33,8 @@ int main(int argc, char** argv) {
     app.add_option("--report", opt.report_file, "write the JSON report here");
     app.add_option("--picture", opt.picture_file, "write a picture of the finished mission (PNG)");
     app.add_option("--stats", opt.stats_file, "write tick round-trip statistics (JSON) here");
-    app.add_option("--status-every", opt.status_every, "publish escort/status every this many ticks")
-        ->capture_default_str()
+    app.add_option("--status-every", opt.status_every,
+                   "publish escort/status every this many ticks (default: ten times a second)")
         ->check(CLI::Range(1, 1000000));
     app.add_flag("-q,--quiet", opt.quiet, "no progress lines");
     if (auto code = escort::parseArgs(app, argc, argv)) return *code;

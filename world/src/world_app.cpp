@@ -344,8 +344,13 @@ bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got)
   trajectory_.push_back(convoy.pose);
   world_.score(static_cast<long>(k), convoy, scouts);
   const auto outcome = world_.judge(static_cast<long>(k), convoy);
-  if (outcome != Outcome::RUNNING || k % static_cast<std::uint64_t>(opt_.status_every) == 0)
+  const auto now = SteadyClock::now();
+  const bool status_due = opt_.status_every > 0 ? k % static_cast<std::uint64_t>(opt_.status_every) == 0
+                                                : k == 0 || now - last_status_ >= 100ms;
+  if (outcome != Outcome::RUNNING || status_due) {
     publishStatus(k, outcome == Outcome::RUNNING ? msg::RUNNING : msg::FINISHED);
+    last_status_ = now;
+  }
   if (!opt_.quiet && k % 100 == 0)
     std::fprintf(stderr,
                  "escort-world: tick %5llu  to goal %7.1f  convoy contacts %3ld  scout contacts %4ld  roster %zu\n",

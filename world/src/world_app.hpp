@@ -29,10 +29,11 @@ struct WorldOptions {
   std::string report_file;
   std::string picture_file;
   std::string stats_file;  ///< tick round-trip statistics (JSON), for the benchmarks
-  /// Publish escort/status every this many ticks (and on every phase change). Each status sample
-  /// costs the world a write and every monitor a wake-up; 1 is for tick-exact monitors (the
-  /// launcher's --kill ID@TICK).
-  int status_every = 10;
+  /// Publish escort/status every this many ticks (and on every phase change); 0: ten times a
+  /// second. Each status sample costs the world a write and every monitor a wake-up (every 10 lockstep
+  /// ticks that was ~2 % of the mission's CPU, ~200 samples a second for a progress line); 1 is for
+  /// tick-exact monitors (the launcher's --kill ID@TICK).
+  int status_every = 0;
   bool quiet = false;
 };
 
@@ -108,6 +109,7 @@ class WorldApp {
 
   std::uint64_t k_ = 0;  // the current tick
   std::chrono::steady_clock::time_point tick_start_;
+  std::chrono::steady_clock::time_point last_status_;  // the last RUNNING status
   Config config_;
   MissionParams params_;
   WorldOptions opt_;
