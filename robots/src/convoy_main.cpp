@@ -252,7 +252,8 @@ int main(int argc, char** argv) {
         const std::vector<int> reporters(clock.reporters().begin(), clock.reporters().end());
         if (clock.lockstep() && k > 0 && !give_up)
           for (int id : reporters)
-            if (!inbox.complete(id, k - 1) && !(brain.preparedTick() == static_cast<long>(k) && prepared_with.count(id)))
+            if (!inbox.complete(id, k - 1) &&
+                !(brain.preparedTick() == static_cast<long>(k) && prepared_with.count(id)))
               return;  // a report's arrival calls again
         if (give_up)
           std::fprintf(stderr, "escort-convoy: tick %llu: reports of tick %llu missing from some scouts; going on\n",

@@ -1,6 +1,7 @@
 escort_add_unit_test(test_core
   core/test_belief_map.cpp
   core/test_config.cpp
+  core/test_convoy.cpp
   core/test_dstar_lite.cpp
   core/test_intruder.cpp
   core/test_intruder_layer.cpp

@@ -92,9 +92,9 @@ class ConvoyBrain {
   void replan(long tick);
 
   Timing timing_;
-  std::optional<long> prepared_;  ///< the tick prepare() ran for, until step() finishes it
-  PlanResult plan_;               ///< the plan of the last replan()
-  std::size_t changed_cells_ = 0; ///< cells whose cost changed since the last step()
+  std::optional<long> prepared_;   ///< the tick prepare() ran for, until step() finishes it
+  PlanResult plan_;                ///< the plan of the last replan()
+  std::size_t changed_cells_ = 0;  ///< cells whose cost changed since the last step()
   bool arrived_ = false;
 };
 
