@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   // This shared machine's speed drifts within seconds (single one-process runs vary 0.19-0.44 s), so
   // the DDS mission runs `runs` times, each between two one-process runs, and the ratio is of the
   // medians.
-  std::vector<double> sim_runs, dds_runs, dds_walls, rtt50, rtt99;
+  std::vector<double> sim_runs, dds_runs, dds_walls, rtt50, rtt99, rtt_mean, slow_share;
   nlohmann::json sim_report;
   auto runSim = [&] {
     std::fprintf(stderr, "escort-bench-dds: the default mission in one process ...\n");
@@ -113,6 +113,8 @@ int main(int argc, char** argv) {
       dds_runs.push_back(stats["mission_s"].get<double>());
       rtt50.push_back(stats["tick_rtt_p50_us"].get<double>());
       rtt99.push_back(stats["tick_rtt_p99_us"].get<double>());
+      rtt_mean.push_back(stats["tick_rtt_mean_us"].get<double>());
+      slow_share.push_back(stats["ticks_over_1ms_s"].get<double>() / stats["mission_s"].get<double>());
     }
     if (rss.is_object())
       for (const auto& [name, mb] : rss.items())
@@ -149,6 +151,8 @@ int main(int argc, char** argv) {
   j["dds_wall_over_sim_ratio"] = sim_s > 0 ? dds_wall_s / sim_s : 0.0;
   j["tick_rtt_p50_us"] = median(rtt50);
   j["tick_rtt_p99_us"] = median(rtt99);
+  j["tick_rtt_mean_us"] = median(rtt_mean);
+  j["slow_ticks_time_share"] = median(slow_share);  // ticks over 1 ms: their share of the mission
   j["scout_rss_mb"] = scout_rss;
   j["scouts32_completed"] = completed32;
   j["scouts32_wall_s"] = wall32;

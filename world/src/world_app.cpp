@@ -322,9 +322,19 @@ void WorldApp::finishMission() {
   if (!opt_.stats_file.empty() && !rtt_us_.empty()) {
     auto v = rtt_us_;
     std::sort(v.begin(), v.end());
+    // The mean and the slow ticks too: on the default mission ~12 % of the ticks take over 1 ms
+    // (the convoy's big repairs, bursts of discovery traffic) and weigh ~30 % of the time.
+    double sum = 0, slow_sum = 0;
+    std::size_t slow = 0;
+    for (double x : v) {
+      sum += x;
+      if (x > 1000) ++slow, slow_sum += x;
+    }
     std::ofstream(opt_.stats_file) << "{\"ticks\": " << v.size() << ", \"mission_s\": " << mission_s_
                                    << ", \"tick_rtt_p50_us\": " << v[v.size() / 2]
                                    << ", \"tick_rtt_p99_us\": " << v[std::min(v.size() - 1, v.size() * 99 / 100)]
+                                   << ", \"tick_rtt_mean_us\": " << sum / static_cast<double>(v.size())
+                                   << ", \"ticks_over_1ms\": " << slow << ", \"ticks_over_1ms_s\": " << slow_sum * 1e-6
                                    << "}\n";
   }
   publishStatus(static_cast<std::uint64_t>(world_.metrics().ticks), msg::FINISHED, report);
