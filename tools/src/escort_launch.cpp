@@ -237,7 +237,7 @@ int main(int argc, char** argv) {
     if (!picture_file.empty()) world_args.insert(world_args.end(), {"--picture", picture_file});
     if (!stats_file.empty()) world_args.insert(world_args.end(), {"--stats", stats_file});
     if (!map_file.empty()) world_args.insert(world_args.end(), {"--map", map_file});
-    // The world publishes its status every 10 ticks (each sample wakes this process); scheduled
+    // The world publishes its status ten times a second (each sample wakes this process); scheduled
     // kills need to see every tick.
     if (!kill_at.empty()) world_args.insert(world_args.end(), {"--status-every", "1"});
     start("escort-world", world_args);
@@ -246,10 +246,15 @@ int main(int argc, char** argv) {
     if (!quiet) std::printf("domain %d, logs in %s\n", d, logs.c_str());
     std::fflush(stdout);
 
-    // Progress from escort/status; the scheduled kills.
-    auto monitor_ptr = std::make_unique<escort::dds::Participant>(d, "escort-launch");
-    auto& monitor = *monitor_ptr;
-    auto* status_r = monitor.reader(monitor.topic<escort::msg::StatusPubSubType>(escort::dds::topic::kStatus));
+    // Progress from escort/status; the scheduled kills. Quiet and without kills, the launcher joins
+    // no domain: one participant fewer announcing itself to every other (discovery traffic grows
+    // with the square of the participants) and no status samples to wake it.
+    std::unique_ptr<escort::dds::Participant> monitor_ptr;
+    eprosima::fastdds::dds::DataReader* status_r = nullptr;
+    if (!quiet || !kill_at.empty()) {
+      monitor_ptr = std::make_unique<escort::dds::Participant>(d, "escort-launch");
+      status_r = monitor_ptr->reader(monitor_ptr->topic<escort::msg::StatusPubSubType>(escort::dds::topic::kStatus));
+    }
     escort::msg::Status st;
     eprosima::fastdds::dds::SampleInfo info;
     long tick = -1;
@@ -257,8 +262,9 @@ int main(int argc, char** argv) {
     auto last_print = SteadyClock::now() - 10s;
     auto last_rss = SteadyClock::now(), last_wait = SteadyClock::now();
     while (children[0].running && !escort::dds::stopRequested()) {
-      status_r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
-      while (status_r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
+      if (!status_r) std::this_thread::sleep_for(50ms);
+      else status_r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+      while (status_r && status_r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
         if (info.valid_data) {
           tick = static_cast<long>(st.tick());
           if (!quiet && SteadyClock::now() - last_print > 1s) {
