@@ -322,8 +322,8 @@ void WorldApp::finishMission() {
   if (!opt_.stats_file.empty() && !rtt_us_.empty()) {
     auto v = rtt_us_;
     std::sort(v.begin(), v.end());
-    // The mean and the slow ticks too: on the default mission ~12 % of the ticks take over 1 ms
-    // (the convoy's big repairs, bursts of discovery traffic) and weigh ~30 % of the time.
+    // The mean and the slow ticks too: on the default mission 6-12 % of the ticks take over 1 ms
+    // (the convoy's big repairs, bursts of discovery traffic) and weigh 15-30 % of the time.
     double sum = 0, slow_sum = 0;
     std::size_t slow = 0;
     for (double x : v) {

@@ -30,9 +30,9 @@ struct WorldOptions {
   std::string picture_file;
   std::string stats_file;  ///< tick round-trip statistics (JSON), for the benchmarks
   /// Publish escort/status every this many ticks (and on every phase change); 0: ten times a
-  /// second. Each status sample costs the world a write and every monitor a wake-up (every 10 lockstep
-  /// ticks that was ~2 % of the mission's CPU, ~200 samples a second for a progress line); 1 is for
-  /// tick-exact monitors (the launcher's --kill ID@TICK).
+  /// second. Each status sample costs the world a write and every monitor a wake-up (every 10
+  /// lockstep ticks was ~200 samples a second for a progress line); 1 is for tick-exact monitors
+  /// (the launcher's --kill ID@TICK).
   int status_every = 0;
   bool quiet = false;
 };

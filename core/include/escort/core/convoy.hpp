@@ -79,6 +79,10 @@ class ConvoyBrain {
 
  private:
   std::vector<Cell> escapeRoute(Cell from) const;
+  /// @brief Fuses the reports and weights of @p in.
+  void fuse(const ConvoyInputs& in);
+  /// @brief belief_.update(tick) and the plan repaired from its changes.
+  void replan(long tick);
 
   MissionParams p_;
   Pose pose_;
@@ -86,11 +90,6 @@ class ConvoyBrain {
   BeliefMap belief_;
   FootprintSensor sensor_;
   std::unique_ptr<DStarLite> planner_;
-  /// @brief Fuses the reports and weights of @p in.
-  void fuse(const ConvoyInputs& in);
-  /// @brief belief_.update(tick) and the plan repaired from its changes.
-  void replan(long tick);
-
   Timing timing_;
   std::optional<long> prepared_;   ///< the tick prepare() ran for, until step() finishes it
   PlanResult plan_;                ///< the plan of the last replan()
