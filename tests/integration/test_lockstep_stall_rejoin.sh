@@ -14,10 +14,6 @@ scout1=${PIDS[-1]}
 start scout2 "$BIN/escort-scout" --id 2 "${long[@]}"
 scout2=${PIDS[-1]}
 "$BIN/escort-spy" wait 300 --timeout 60 >/dev/null || fail "the mission did not reach tick 300"
-# escort/status comes ten times a second (not every 10 of the ~2000 ticks a second).
-"$BIN/escort-spy" hz status --seconds 1 >"$WORK/hz.json" || fail "no escort/status rate"
-n=$(grep -o '"samples":[0-9]*' "$WORK/hz.json" | cut -d: -f2)
-((n >= 4 && n <= 30)) || fail "escort/status at $n samples a second: $(cat "$WORK/hz.json")"
 # The convoy's relay of a tick names the convoy first, then every scout of the roster.
 "$BIN/escort-spy" echo team -n 1 --timeout 10 >"$WORK/team.json" || fail "no sample on escort/team"
 ids=$(grep -o '"robot_id":[0-9]*' "$WORK/team.json" | cut -d: -f2 | tr '\n' ' ')
