@@ -3,9 +3,10 @@
 # liveliness lease is dropped without the tick waiting out --report-wait; resumed, it announces
 # itself again and rejoins; a killed scout is dropped the same way; the mission reaches the goal. A
 # long map (8000 rows), so that the mission lasts long enough for all this. (Late joins and restarts
-# are test_late_join_restart's.)
+# are test_late_join_restart's.) The convoy at half speed, so that the mission outlasts the test's
+# steps even on a loaded machine (at full speed an extra monitor once made it end first in CI).
 source "$(dirname "$0")/lib.sh"
-long=(--set map.height=8000 --set mission.max_ticks=20000 --set mission.scouts=2)
+long=(--set map.height=8000 --set mission.max_ticks=20000 --set mission.scouts=2 --set convoy.v_convoy=0.5)
 start world "$BIN/escort-world" --scouts 2 "${long[@]}" --report "$WORK/report.json"
 world=${PIDS[-1]}
 start convoy "$BIN/escort-convoy" "${long[@]}"
