@@ -13,6 +13,8 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 add_library(escort_options INTERFACE)
 target_compile_features(escort_options INTERFACE cxx_std_20)
 target_compile_options(escort_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# A program loads only the shared libraries it calls (no OpenCV imgcodecs start-up in a scout).
+target_link_options(escort_options INTERFACE LINKER:--as-needed)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -21,11 +23,17 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_package(Threads REQUIRED)
-include(EscortOpenCV)   # imported targets escort::opencv (core, imgproc, imgcodecs)
+include(EscortOpenCV)   # escort::opencv_core (core, imgproc), escort::opencv_imgcodecs
 include(EscortFuzzylite)
 include(EscortIdl)      # add_idl_library()
 
 set(ESCORT_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
+# Programs find their data at <bin>/../share/escort (core/data_dir.hpp): the install tree's layout,
+# mirrored in the build tree by a link to config/, so that no source path is compiled in.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
+file(CREATE_LINK ${ESCORT_CONFIG_DIR} ${CMAKE_BINARY_DIR}/share/escort SYMBOLIC)
+include(GNUInstallDirs)
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/escort)
 
 add_subdirectory(idl)
 add_subdirectory(core)

@@ -1,9 +1,10 @@
-# robots: one process per robot (DDS adapters around core's brains).
+# robots: one process per robot (ConvoyApp, ScoutApp: DDS adapters around core's brains).
 add_library(escort_robot_link STATIC src/robot_link.cpp)
-target_link_libraries(escort_robot_link PUBLIC escort::dds escort::core)
+target_link_libraries(escort_robot_link PUBLIC escort::wire escort::app)
 
 add_executable(escort-convoy src/convoy_main.cpp)
 target_link_libraries(escort-convoy PRIVATE escort_robot_link)
 
 add_executable(escort-scout src/scout_main.cpp)
 target_link_libraries(escort-scout PRIVATE escort_robot_link)
+install(TARGETS escort-convoy escort-scout)

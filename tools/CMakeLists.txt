@@ -1,22 +1,24 @@
 # tools: the user-facing programs around the mission.
 add_executable(escort-map src/escort_map.cpp)
-target_link_libraries(escort-map PRIVATE escort::core nlohmann_json::nlohmann_json)
+target_link_libraries(escort-map PRIVATE escort::app)
 
 # The tools' DDS adapter (IDL <-> JSON), shared by escort-spy and the other DDS tools.
 add_library(escort_tools_convert STATIC src/convert.cpp)
 target_include_directories(escort_tools_convert PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(escort_tools_convert PUBLIC escort::dds nlohmann_json::nlohmann_json)
+target_link_libraries(escort_tools_convert PUBLIC escort::wire nlohmann_json::nlohmann_json)
 
 add_executable(escort-spy src/escort_spy.cpp)
-target_link_libraries(escort-spy PRIVATE escort_tools_convert)
+target_link_libraries(escort-spy PRIVATE escort_tools_convert escort::app)
 
 add_executable(escort-sim src/escort_sim.cpp)
-target_link_libraries(escort-sim PRIVATE escort::core nlohmann_json::nlohmann_json)
+target_link_libraries(escort-sim PRIVATE escort::app nlohmann_json::nlohmann_json)
 
 add_executable(escort-launch src/escort_launch.cpp)
-target_link_libraries(escort-launch PRIVATE escort::dds nlohmann_json::nlohmann_json)
+target_link_libraries(escort-launch PRIVATE escort::wire escort::app nlohmann_json::nlohmann_json)
 # The launcher starts these from its own directory.
 add_dependencies(escort-launch escort-world escort-convoy escort-scout)
 
 add_executable(escort-ctl src/escort_ctl.cpp)
-target_link_libraries(escort-ctl PRIVATE escort::dds nlohmann_json::nlohmann_json)
+target_link_libraries(escort-ctl PRIVATE escort::wire escort::app nlohmann_json::nlohmann_json)
+
+install(TARGETS escort-map escort-spy escort-sim escort-launch escort-ctl)

@@ -1,11 +1,7 @@
 #include "escort/core/config.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "escort/core/error.hpp"
@@ -131,20 +127,6 @@ Config::Value parseValue(const ConfigKey& k, const std::string& text, const std:
   return fail();
 }
 
-void flatten(const YAML::Node& node, const std::string& prefix, std::vector<std::pair<std::string, YAML::Node>>& out,
-             const std::string& path) {
-  if (node.IsMap()) {
-    for (const auto& kv : node) {
-      const auto name = kv.first.as<std::string>();
-      flatten(kv.second, prefix.empty() ? name : prefix + "." + name, out, path);
-    }
-  } else if (node.IsScalar()) {
-    out.emplace_back(prefix, node);
-  } else if (!node.IsNull()) {
-    throw ConfigError(path + ": " + prefix + " must be a scalar value or a map");
-  }
-}
-
 }  // namespace
 
 const std::vector<ConfigKey>& configSchema() {
@@ -154,30 +136,6 @@ const std::vector<ConfigKey>& configSchema() {
 
 Config::Config() {
   for (const auto& k : configSchema()) values_[k.key] = parseValue(k, k.default_value, "schema");
-}
-
-Config Config::load(const std::string& yaml_file, const std::vector<std::string>& sets) {
-  Config c;
-  if (!yaml_file.empty()) c.mergeFile(yaml_file);
-  for (const auto& s : sets) c.set(s);
-  return c;
-}
-
-void Config::mergeFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open configuration file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ": not valid YAML: " + e.what());
-  }
-  std::vector<std::pair<std::string, YAML::Node>> flat;
-  if (!root.IsNull()) {
-    if (!root.IsMap()) throw ConfigError(path + ": the top level must be a map of keys");
-    flatten(root, "", flat, path);
-  }
-  for (const auto& [key, node] : flat) set(key, node.Scalar(), path);
 }
 
 void Config::set(const std::string& assignment) {
@@ -213,30 +171,8 @@ const std::string& Config::getString(const std::string& key) const {
   throw ConfigError(key + " is not a choice key");
 }
 
-std::string Config::toYaml() const {
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  std::string section;
-  for (const auto& k : configSchema()) {
-    const auto dot = k.key.find('.');
-    const auto sec = k.key.substr(0, dot);
-    if (sec != section) {
-      if (!section.empty()) out << YAML::EndMap;
-      out << YAML::Key << sec << YAML::Value << YAML::BeginMap;
-      section = sec;
-    }
-    out << YAML::Key << k.key.substr(dot + 1) << YAML::Value;
-    std::visit([&](const auto& v) { out << v; }, values_.at(k.key));
-  }
-  if (!section.empty()) out << YAML::EndMap;
-  out << YAML::EndMap;
-  return out.c_str();
-}
-
-std::string Config::toJson() const {
-  nlohmann::ordered_json j;
-  for (const auto& k : configSchema()) std::visit([&](const auto& v) { j[k.key] = v; }, values_.at(k.key));
-  return j.dump();
+const Config::Value& Config::value(const std::string& key) const {
+  return values_.at(findKey(key, "Config::value").key);
 }
 
 }  // namespace escort

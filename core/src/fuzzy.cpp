@@ -11,17 +11,14 @@
 #include <mutex>
 #include <sstream>
 
+#include "escort/core/data_dir.hpp"
 #include "escort/core/error.hpp"
-
-#ifndef ESCORT_FUZZY_DIR_DEFAULT
-#define ESCORT_FUZZY_DIR_DEFAULT "config/fuzzy"
-#endif
 
 namespace escort {
 
 std::string fuzzyRuleDir() {
   if (const char* env = std::getenv("ESCORT_FUZZY_DIR"); env && *env) return env;
-  return ESCORT_FUZZY_DIR_DEFAULT;
+  return dataDir() + "/fuzzy";
 }
 
 namespace {
@@ -168,9 +165,7 @@ FuzzyController& FuzzyController::operator=(FuzzyController&&) noexcept = defaul
 
 bool FuzzyController::flat() const { return !base_->rules.empty(); }
 
-double FuzzyController::operator()(double a, double b) const {
-  return flat() ? base_->flat(a, b) : viaEngine(a, b);
-}
+double FuzzyController::operator()(double a, double b) const { return flat() ? base_->flat(a, b) : viaEngine(a, b); }
 
 double FuzzyController::viaEngine(double a, double b) const {
   if (!own_) own_ = std::make_unique<Own>(Own{fl::Engine(*base_->engine)});

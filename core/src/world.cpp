@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
 namespace escort {
 
@@ -129,34 +128,6 @@ Outcome World::judge(long tick, const RobotState& convoy) {
 void World::finish(Outcome o, long ticks) {
   metrics_.outcome = o;
   metrics_.ticks = ticks;
-}
-
-std::string reportJson(const MissionMetrics& m, const std::string& config_json, std::uint64_t seed, int scouts) {
-  nlohmann::ordered_json j;
-  j["outcome"] = toString(m.outcome);
-  j["ticks"] = m.ticks;
-  j["seed"] = seed;
-  j["scouts"] = scouts;
-  j["convoy_path_length"] = m.convoy_path_length;
-  j["street_deviations"] = m.street_deviations;
-  j["convoy_exposure"] = m.convoy_exposure;
-  j["convoy_contacts"] = m.convoy_contacts;
-  j["scout_exposure"] = m.scout_exposure;
-  j["scout_contacts"] = m.scout_contacts;
-  auto& pe = j["scout_exposure_per_scout"] = nlohmann::ordered_json::object();
-  for (const auto& [id, v] : m.scout_exposure_per_scout) pe[std::to_string(id)] = v;
-  auto& pc = j["scout_contacts_per_scout"] = nlohmann::ordered_json::object();
-  for (const auto& [id, v] : m.scout_contacts_per_scout) pc[std::to_string(id)] = v;
-  j["formation"] = {{"radial_error_mean", m.formation.radial_error_mean},
-                    {"radial_error_max", m.formation.radial_error_max},
-                    {"spacing_error_mean", m.formation.spacing_error_mean},
-                    {"largest_uncovered_arc_mean", m.formation.largest_uncovered_arc_mean},
-                    {"largest_uncovered_arc_max", m.formation.largest_uncovered_arc_max}};
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(m.trajectory_digest));
-  j["trajectory_digest"] = hex;
-  j["config"] = nlohmann::ordered_json::parse(config_json);
-  return j.dump(2);
 }
 
 }  // namespace escort

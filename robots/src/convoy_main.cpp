@@ -10,10 +10,10 @@
 #include <set>
 #include <vector>
 
-#include "escort/core/cli.hpp"
+#include "escort/app/cli.hpp"
 #include "escort/core/convoy.hpp"
-#include "escort/idl/escortPubSubTypes.h"
-#include "escort/idl/watch.hpp"
+#include "escort/msg/escortPubSubTypes.h"
+#include "escort/wire/watch.hpp"
 #include "robot_link.hpp"
 
 namespace {
@@ -29,7 +29,7 @@ class ReportInbox {
     auto& r = inbox_[{m.robot_id(), m.tick()}];
     r.patch.cells = std::move(m.cell_index());
     r.patch.values = std::move(m.value());
-    r.sightings = escort::dds::sightingsOf(m);
+    r.sightings = escort::wire::sightingsOf(m);
   }
   bool complete(int id, std::uint64_t tick) const { return inbox_.count({id, tick}) > 0; }
   // Takes the reports of `ids` at `tick` (what is there), and every report of any tick <= `upto`.
@@ -62,7 +62,7 @@ class ReportInbox {
 // they come, in Fast DDS's threads. Declared before the RobotLink, so that it outlives the
 // participant that calls it; close() (under the link's lock) ends the deliveries before the
 // convoy's locals go.
-class TeamListener : public escort::dds::PeerWatch {
+class TeamListener : public escort::wire::PeerWatch {
  public:
   // `reports` and `deaths` run under the link's lock.
   void open(escort::robots::RobotLink& link, fdds::DataReader* report_reader,
@@ -121,41 +121,41 @@ class TeamListener : public escort::dds::PeerWatch {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return escort::runMain("escort-convoy", [&] {
+  return escort::app::runMain("escort-convoy", [&] {
     CLI::App app{
         "escort-convoy: the convoy of a distributed escort mission (paper IV.C): fuses its own and the\n"
         "scouts' reports, repairs its D* Lite plan and follows it, over DDS."};
-    escort::ConfigOptions cfg;
-    escort::addConfigOptions(app, cfg);
+    escort::app::ConfigOptions cfg;
+    escort::app::addConfigOptions(app, cfg);
     std::optional<int> domain;
     double wait_s = 30, report_wait_s = 5;
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
     app.add_option("--wait", wait_s, "seconds to wait for the world")->capture_default_str();
     app.add_option("--report-wait", report_wait_s, "seconds to wait for a scout's reports of a tick")
         ->capture_default_str();
-    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+    if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
     const auto config = cfg.load();
     const auto params = escort::missionParams(config);
-    escort::dds::installStopSignals();
+    escort::wire::installStopSignals();
     try {
       TeamListener team;
-      escort::robots::RobotLink link(escort::dds::resolveDomain(domain), escort::kConvoyId, wait_s, false);
+      escort::robots::RobotLink link(escort::wire::resolveDomain(domain), escort::kConvoyId, wait_s, false);
       auto& p = link.participant();
       // The report reader comes first, so that the scouts' report writers have matched it when the
       // world starts the mission (reports are volatile). Until open() it leaves samples in the reader.
-      auto* report_r = p.reader(p.topic<escort::msg::ReportPubSubType>(escort::dds::topic::kReport), &team,
+      auto* report_r = p.reader(p.topic<escort::msg::ReportPubSubType>(escort::wire::topic::kReport), &team,
                                 fdds::StatusMask::data_available());
-      p.reader(p.topic<escort::msg::RobotPosePubSubType>(escort::dds::topic::kPose), &team,
+      p.reader(p.topic<escort::msg::RobotPosePubSubType>(escort::wire::topic::kPose), &team,
                fdds::StatusMask::data_available() << fdds::StatusMask::liveliness_changed());
-      auto* team_w = p.writer(p.topic<escort::msg::TeamPosesPubSubType>(escort::dds::topic::kTeam));
-      auto* params_topic = p.topic<escort::msg::ParamsPubSubType>(escort::dds::topic::kParams);
+      auto* team_w = p.writer(p.topic<escort::msg::TeamPosesPubSubType>(escort::wire::topic::kTeam));
+      auto* params_topic = p.topic<escort::msg::ParamsPubSubType>(escort::wire::topic::kParams);
       auto* params_r = p.reader(params_topic);
       // The convoy echoes the weights in force (transient local), so that escort-ctl get/set see
       // them for as long as the convoy lives, whoever set them.
       auto* params_w = p.writer(params_topic);
-      auto echo = escort::dds::toMsg(0, params.belief.weights);
+      auto echo = escort::wire::toMsg(0, params.belief.weights);
       params_w->write(&echo);
-      auto* plan_w = p.writer(p.topic<escort::msg::PlanPubSubType>(escort::dds::topic::kPlan));
+      auto* plan_w = p.writer(p.topic<escort::msg::PlanPubSubType>(escort::wire::topic::kPlan));
       const auto map = link.waitTerrain();
       escort::ConvoyBrain brain(map, params);
       escort::RobotState state{escort::kConvoyId, brain.pose(), escort::Behaviour::NONE};
@@ -174,9 +174,9 @@ int main(int argc, char** argv) {
       // critical path; the main thread only gives up on samples that never come (--report-wait).
       ReportInbox inbox;
       std::map<int, escort::msg::RobotPose> latest;  // each scout's newest reported pose
-      std::set<int> dead;                             // scouts whose liveliness was lost
-      std::set<int> last_roster;                      // the scouts of the last clock acted on
-      std::optional<escort::msg::Clock> pending;      // the clock the convoy has not acted on yet
+      std::set<int> dead;                            // scouts whose liveliness was lost
+      std::set<int> last_roster;                     // the scouts of the last clock acted on
+      std::optional<escort::msg::Clock> pending;     // the clock the convoy has not acted on yet
       struct TeamTick {
         std::uint64_t tick;
         std::vector<int> scouts;  // the roster's scouts of that tick
@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
         while (params_r->take_next_sample(&pm, &info) == ReturnCode_t::RETCODE_OK)
           if (info.valid_data && pm.revision() > params_revision) {
             params_revision = pm.revision();
-            weights = escort::dds::fromMsg(pm);
+            weights = escort::wire::fromMsg(pm);
             params_w->write(&pm);
             std::fprintf(stderr, "escort-convoy: new weights (revision %llu) at tick %llu\n",
                          static_cast<unsigned long long>(pm.revision()), static_cast<unsigned long long>(k));
@@ -225,7 +225,7 @@ int main(int argc, char** argv) {
         for (int id : team.takeDead()) dead.insert(id);
         escort::msg::TeamPoses m;
         m.tick(relay->tick);
-        m.poses().push_back(escort::dds::toMsg(state, relay->tick));
+        m.poses().push_back(escort::wire::toMsg(state, relay->tick));
         for (int id : relay->scouts) {
           const auto it = latest.find(id);
           if (it != latest.end() && (it->second.tick() == relay->tick || !relay->lockstep))
@@ -262,7 +262,7 @@ int main(int argc, char** argv) {
         escort::ConvoyInputs in;
         in.tick = static_cast<long>(k);
         in.terrain = &map.cells;
-        const auto intruders = escort::dds::fromMsg(clock.intruders());
+        const auto intruders = escort::wire::fromMsg(clock.intruders());
         in.intruders = &intruders;
         // What prepare() did not fuse (all of it, unless the convoy prepared this tick).
         in.reports = k == 0 ? std::vector<escort::ScoutReport>{} : inbox.take(reporters, k - 1, !clock.lockstep());
@@ -287,8 +287,8 @@ int main(int argc, char** argv) {
         // 8000-row map (perf), for 200 plans a second that no monitor needs.
         const auto now = std::chrono::steady_clock::now();
         if ((out.plan.status != last_plan_status || now - last_plan_time >= std::chrono::milliseconds(100) || k == 0) &&
-            escort::dds::matchedReaders(plan_w) > 0) {
-          auto plan = escort::dds::toMsg(k, brain.fullPlan());
+            escort::wire::matchedReaders(plan_w) > 0) {
+          auto plan = escort::wire::toMsg(k, brain.fullPlan());
           plan_w->write(&plan);
           last_plan_status = out.plan.status;
           last_plan_time = now;
@@ -314,7 +314,7 @@ int main(int argc, char** argv) {
         if (finished) return true;
         if (clock.finished()) {
           std::fprintf(stderr, "escort-convoy: mission finished\n");
-          auto plan = escort::dds::toMsg(last_tick, brain.fullPlan());  // the final plan, for the monitors
+          auto plan = escort::wire::toMsg(last_tick, brain.fullPlan());  // the final plan, for the monitors
           plan_w->write(&plan);
           return finished = true;
         }
@@ -340,7 +340,7 @@ int main(int argc, char** argv) {
         }
       } stop_handlers{link, team};
       const auto patience = std::chrono::duration<double>(report_wait_s);
-      while (!escort::dds::stopRequested()) {
+      while (!escort::wire::stopRequested()) {
         {
           auto held = link.lock();
           link.waitEvent(held, 0.1);

@@ -6,8 +6,8 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <thread>
 
-#include "escort/idl/escortPubSubTypes.h"
-#include "escort/idl/watch.hpp"
+#include "escort/msg/escortPubSubTypes.h"
+#include "escort/wire/watch.hpp"
 
 namespace escort::robots {
 
@@ -15,12 +15,12 @@ namespace fdds = eprosima::fastdds::dds;
 using SteadyClock = std::chrono::steady_clock;
 
 RobotLink::RobotLink(int domain, int robot_id, double wait_s, bool reports) : id_(robot_id), wait_s_(wait_s) {
-  participant_ = std::make_unique<dds::Participant>(domain, dds::robotParticipantName(robot_id));
+  participant_ = std::make_unique<wire::Participant>(domain, wire::robotParticipantName(robot_id));
   auto& p = *participant_;
-  terrain_r_ = p.reader(p.topic<msg::TerrainTilePubSubType>(dds::topic::kTerrain));
-  clock_r_ = p.reader(p.topic<msg::ClockPubSubType>(dds::topic::kClock));
-  pose_w_ = p.writer(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose));
-  if (reports) report_w_ = p.writer(p.topic<msg::ReportPubSubType>(dds::topic::kReport));
+  terrain_r_ = p.reader(p.topic<msg::TerrainTilePubSubType>(wire::topic::kTerrain));
+  clock_r_ = p.reader(p.topic<msg::ClockPubSubType>(wire::topic::kClock));
+  pose_w_ = p.writer(p.topic<msg::RobotPosePubSubType>(wire::topic::kPose));
+  if (reports) report_w_ = p.writer(p.topic<msg::ReportPubSubType>(wire::topic::kReport));
   started_ = last_assert_ = SteadyClock::now();
 }
 
@@ -98,10 +98,10 @@ void RobotLink::checkWorld() {
 }
 
 TerrainMap RobotLink::waitTerrain() {
-  dds::TerrainAssembler assembler;
+  wire::TerrainAssembler assembler;
   msg::TerrainTile t;
   fdds::SampleInfo info;
-  while (!dds::stopRequested()) {
+  while (!wire::stopRequested()) {
     keepAlive();
     if (terrain_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000)))
       while (terrain_r_->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK)
@@ -117,14 +117,14 @@ TerrainMap RobotLink::waitTerrain() {
 
 void RobotLink::waitUntil(const std::function<int()>& matched, int count, double max_s) {
   const auto until = SteadyClock::now() + std::chrono::duration<double>(max_s);
-  while (!dds::stopRequested() && SteadyClock::now() < until && matched() < count) {
+  while (!wire::stopRequested() && SteadyClock::now() < until && matched() < count) {
     keepAlive();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
 
 void RobotLink::waitMatched(fdds::DataWriter* writer, int count, double max_s) {
-  waitUntil([writer] { return dds::matchedReaders(writer); }, count, max_s);
+  waitUntil([writer] { return wire::matchedReaders(writer); }, count, max_s);
 }
 
 void RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {
@@ -138,7 +138,7 @@ void RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {
 }
 
 void RobotLink::hello(const RobotState& s) {
-  last_pose_ = dds::toMsg(s, msg::HELLO_TICK);
+  last_pose_ = wire::toMsg(s, msg::HELLO_TICK);
   have_pose_ = true;
   if (!pose_w_->write(&last_pose_)) throw Error("DDS: write on escort/pose failed");
   last_assert_ = SteadyClock::now();
@@ -147,19 +147,19 @@ void RobotLink::hello(const RobotState& s) {
 void RobotLink::report(const RobotState& s, std::uint64_t tick, const MapPatch& patch,
                        const std::vector<IntruderSighting>& sightings) {
   if (!report_w_) throw Error("RobotLink: this robot writes no reports");
-  auto m = dds::toMsg(s, tick, report_seq_++, patch, sightings);
+  auto m = wire::toMsg(s, tick, report_seq_++, patch, sightings);
   if (!report_w_->write(&m)) throw Error("DDS: write on escort/report failed");
   last_pose_ = m.pose();
 }
 
 void RobotLink::setPose(const RobotState& s, std::uint64_t tick) {
-  last_pose_ = dds::toMsg(s, tick);
+  last_pose_ = wire::toMsg(s, tick);
   have_pose_ = true;
 }
 
 std::optional<RobotState> RobotLink::poseIn(const msg::Clock& c, int id) {
   for (const auto& p : c.poses())
-    if (p.robot_id() == id) return dds::fromMsg(p);
+    if (p.robot_id() == id) return wire::fromMsg(p);
   return std::nullopt;
 }
 

@@ -18,9 +18,9 @@
 #include "escort/core/error.hpp"
 #include "escort/core/mission_params.hpp"
 #include "escort/core/terrain.hpp"
-#include "escort/idl/convert.hpp"
-#include "escort/idl/dds.hpp"
-#include "escort/idl/escort.h"
+#include "escort/msg/escort.h"
+#include "escort/wire/convert.hpp"
+#include "escort/wire/dds.hpp"
 
 namespace escort::robots {
 
@@ -37,7 +37,7 @@ class RobotLink {
   RobotLink(int domain, int robot_id, double wait_s, bool reports);
   ~RobotLink();
 
-  dds::Participant& participant() { return *participant_; }
+  wire::Participant& participant() { return *participant_; }
   int id() const { return id_; }
 
   /// @brief Assembles the terrain from escort/terrain. @throws WorldLost after wait_s.
@@ -108,7 +108,7 @@ class RobotLink {
   std::mutex mutex_;
   std::condition_variable event_;
   ClockListener clock_listener_{*this};
-  std::unique_ptr<dds::Participant> participant_;  // after the listener: deleted before it
+  std::unique_ptr<wire::Participant> participant_;  // after the listener: deleted before it
   eprosima::fastdds::dds::DataReader *terrain_r_ = nullptr, *clock_r_ = nullptr;
   eprosima::fastdds::dds::DataWriter *pose_w_ = nullptr, *report_w_ = nullptr;
   msg::RobotPose last_pose_;  // the latest hello or tick pose, rewritten by keepAlive()

@@ -1,31 +1,31 @@
 // escort-scout: one scout robot as its own process, calling core's ScoutBrain and nothing else.
 #include <cstdio>
 
-#include "escort/core/cli.hpp"
+#include "escort/app/cli.hpp"
 #include "escort/core/scout.hpp"
-#include "escort/idl/escortPubSubTypes.h"
+#include "escort/msg/escortPubSubTypes.h"
 #include "robot_link.hpp"
 
 int main(int argc, char** argv) {
-  return escort::runMain("escort-scout", [&] {
+  return escort::app::runMain("escort-scout", [&] {
     CLI::App app{
         "escort-scout: one scout of a distributed escort mission (paper IV.B): senses, keeps the\n"
         "formation around the convoy and reports map patches and intruder sightings over DDS."};
-    escort::ConfigOptions cfg;
-    escort::addConfigOptions(app, cfg);
+    escort::app::ConfigOptions cfg;
+    escort::app::addConfigOptions(app, cfg);
     int id = 0;
     std::optional<int> domain;
     double wait_s = 30;
     app.add_option("--id", id, "scout id, 1..64")->required()->check(CLI::Range(1, 64));
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
     app.add_option("--wait", wait_s, "seconds to wait for the world")->capture_default_str();
-    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+    if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
     const auto config = cfg.load();
     const auto params = escort::missionParams(config);
-    escort::dds::installStopSignals();
+    escort::wire::installStopSignals();
     const std::string me = "escort-scout-" + std::to_string(id);
     try {
-      escort::robots::RobotLink link(escort::dds::resolveDomain(domain), id, wait_s, true);
+      escort::robots::RobotLink link(escort::wire::resolveDomain(domain), id, wait_s, true);
       const auto map = link.waitTerrain();
       const int n = std::max(params.scouts, id);
       auto brain = std::make_unique<escort::ScoutBrain>(id, escort::initialScoutPose(map, id, n), params, map.width(),
@@ -70,12 +70,12 @@ int main(int argc, char** argv) {
         escort::ScoutInputs in;
         in.tick = static_cast<long>(clock.tick());
         in.terrain = &map.cells;
-        const auto intruders = escort::dds::fromMsg(clock.intruders());
+        const auto intruders = escort::wire::fromMsg(clock.intruders());
         in.intruders = &intruders;
         in.convoy = escort::robots::RobotLink::poseIn(clock, escort::kConvoyId)
                         .value_or(escort::RobotState{escort::kConvoyId, {}, escort::Behaviour::NONE});
         for (const auto& pose : clock.poses())
-          if (pose.robot_id() != escort::kConvoyId) in.scouts.push_back(escort::dds::fromMsg(pose));
+          if (pose.robot_id() != escort::kConvoyId) in.scouts.push_back(escort::wire::fromMsg(pose));
         const auto out = brain->step(in);
         state = out.state;
         link.report(state, clock.tick(), out.patch, out.sightings);
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
         ~StopClock() { link.stopClock(); }
       } stop_clock{link};
       // This thread keeps the pose written (liveliness, repeated hellos) and watches the world.
-      while (!escort::dds::stopRequested()) {
+      while (!escort::wire::stopRequested()) {
         {
           auto held = link.lock();
           link.waitEvent(held, 0.1);

@@ -12,5 +12,5 @@ add_executable(escort-bench-mission bench_mission.cpp)
 target_link_libraries(escort-bench-mission PRIVATE escort::core nlohmann_json::nlohmann_json)
 
 add_executable(escort-bench-dds bench_dds.cpp)
-target_link_libraries(escort-bench-dds PRIVATE escort::core nlohmann_json::nlohmann_json)
+target_link_libraries(escort-bench-dds PRIVATE escort::app nlohmann_json::nlohmann_json)
 add_dependencies(escort-bench-dds escort-launch)

@@ -2,12 +2,12 @@
 // lockstep) against the same mission in one process (MissionRunner), interleaved in one run; tick round-trip
 // percentiles; resident memory per scout process; and whether 32 scouts complete a mission on this
 // machine. The last line of output is one JSON object.
-#include <algorithm>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "escort/app/report.hpp"
 #include "escort/core/mission.hpp"
 
 extern char** environ;
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     sim.run();
     sim_runs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    sim_report = nlohmann::json::parse(sim.report());
+    sim_report = nlohmann::json::parse(escort::app::reportJson(sim));
   };
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;

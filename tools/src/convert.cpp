@@ -63,9 +63,11 @@ nlohmann::ordered_json toJson(const msg::TeamPoses& m) {
   return j;
 }
 nlohmann::ordered_json toJson(const msg::Report& m) {
-  nlohmann::ordered_json j{
-      {"robot_id", m.robot_id()}, {"tick", m.tick()}, {"seq", m.seq()}, {"pose", toJson(m.pose())},
-      {"cells", m.cell_index().size()}};
+  nlohmann::ordered_json j{{"robot_id", m.robot_id()},
+                           {"tick", m.tick()},
+                           {"seq", m.seq()},
+                           {"pose", toJson(m.pose())},
+                           {"cells", m.cell_index().size()}};
   j["sightings"] = nlohmann::ordered_json::array();
   for (const auto& s : m.sightings()) j["sightings"].push_back({{"id", s.intruder_id()}, {"x", s.x()}, {"y", s.y()}});
   return j;

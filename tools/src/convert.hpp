@@ -3,7 +3,7 @@
 /// @brief The tools' adapter: IDL samples to JSON (escort-spy echo) and back.
 #include <nlohmann/json.hpp>
 
-#include "escort/idl/escort.h"
+#include "escort/msg/escort.h"
 
 namespace escort::tools {
 
@@ -13,7 +13,7 @@ nlohmann::ordered_json toJson(const msg::TerrainTile& m);  ///< header only, plu
 nlohmann::ordered_json toJson(const msg::RobotPose& m);
 nlohmann::ordered_json toJson(const msg::TeamPoses& m);
 nlohmann::ordered_json toJson(const msg::Report& m);  ///< header, cell count and the sightings
-nlohmann::ordered_json toJson(const msg::Plan& m);  ///< header, length and first waypoints
+nlohmann::ordered_json toJson(const msg::Plan& m);    ///< header, length and first waypoints
 nlohmann::ordered_json toJson(const msg::Params& m);
 nlohmann::ordered_json toJson(const msg::Status& m);
 

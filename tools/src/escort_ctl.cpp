@@ -7,12 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "escort/core/cli.hpp"
+#include "escort/app/cli.hpp"
 #include "escort/core/error.hpp"
 #include "escort/core/mission_params.hpp"
-#include "escort/idl/convert.hpp"
-#include "escort/idl/dds.hpp"
-#include "escort/idl/escortPubSubTypes.h"
+#include "escort/msg/escortPubSubTypes.h"
+#include "escort/wire/convert.hpp"
+#include "escort/wire/dds.hpp"
 
 namespace {
 using namespace std::chrono_literals;
@@ -34,26 +34,26 @@ std::optional<escort::msg::Params> current(eprosima::fastdds::dds::DataReader* r
 }  // namespace
 
 int main(int argc, char** argv) {
-  return escort::runMain("escort-ctl", [&] {
+  return escort::app::runMain("escort-ctl", [&] {
     CLI::App app{"escort-ctl: operator commands to a running escort mission (escort/params)."};
     app.require_subcommand(1);
     std::optional<int> domain;
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
-    escort::ConfigOptions cfg;
+    escort::app::ConfigOptions cfg;
     auto* set = app.add_subcommand("set", "change planner weights mid-mission, e.g. set weights.distance_transform=2");
     std::vector<std::string> assignments;
     set->add_option("assignment", assignments,
                     "weights.KEY=VALUE (distance, gradient, distance_transform, traversability)")
         ->required();
-    escort::addConfigOptions(*set, cfg);
+    escort::app::addConfigOptions(*set, cfg);
     auto* get = app.add_subcommand("get", "print the planner weights in force (JSON)");
     double wait_s = 1.5;
     app.add_option("--wait", wait_s, "seconds to wait for the weights in force")->capture_default_str();
-    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+    if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
 
-    escort::dds::installStopSignals();
-    escort::dds::Participant p(escort::dds::resolveDomain(domain), "escort-ctl");
-    auto* topic = p.topic<escort::msg::ParamsPubSubType>(escort::dds::topic::kParams);
+    escort::wire::installStopSignals();
+    escort::wire::Participant p(escort::wire::resolveDomain(domain), "escort-ctl");
+    auto* topic = p.topic<escort::msg::ParamsPubSubType>(escort::wire::topic::kParams);
     auto* reader = p.reader(topic);
     const auto now = current(reader, wait_s);
     if (*get) {
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
       config.set(a.substr(0, eq), a.substr(eq + 1), "escort-ctl set");
     }
     const auto w = escort::missionParams(config).belief.weights;
-    auto m = escort::dds::toMsg(now ? now->revision() + 1 : 1, w);
+    auto m = escort::wire::toMsg(now ? now->revision() + 1 : 1, w);
     auto* writer = p.writer(topic);
     // Wait (bounded) for a reader besides our own (which matches at once): the convoy's, so that the
     // sample reaches it before this process, and with it the transient-local copy, goes.

@@ -20,10 +20,10 @@
 #include <sstream>
 #include <thread>
 
-#include "escort/core/cli.hpp"
+#include "escort/app/cli.hpp"
 #include "escort/core/error.hpp"
-#include "escort/idl/dds.hpp"
-#include "escort/idl/escortPubSubTypes.h"
+#include "escort/msg/escortPubSubTypes.h"
+#include "escort/wire/dds.hpp"
 
 extern char** environ;
 
@@ -134,13 +134,13 @@ std::string describe(int status) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return escort::runMain("escort-launch", [&] {
+  return escort::app::runMain("escort-launch", [&] {
     CLI::App app{
         "escort-launch: run a distributed escort mission on this machine: escort-world, escort-convoy\n"
         "and N escort-scout processes over Fast DDS. Exit 0 when the convoy reaches the goal, 1 when\n"
         "the mission ends otherwise or a process fails, 2 on bad input."};
-    escort::ConfigOptions cfg;
-    escort::addConfigOptions(app, cfg);
+    escort::app::ConfigOptions cfg;
+    escort::app::addConfigOptions(app, cfg);
     int scouts = -1;
     std::optional<long long> seed;
     std::optional<int> domain;
@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
     bool clean_only = false;
     app.add_flag("--clean-shm", clean_only,
                  "only remove the Fast DDS shared-memory files in /dev/shm that no process holds, and exit");
-    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+    if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
     if (clean_only) {
       const int removed = removeStaleShm({});
       if (!quiet) std::printf("removed %d stale shared-memory files\n", removed);
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
 
     const auto config = cfg.load();  // validates --config and --set before anything starts
     if (scouts < 0) scouts = static_cast<int>(config.getInt("mission.scouts"));
-    const int d = escort::dds::resolveDomain(domain);
+    const int d = escort::wire::resolveDomain(domain);
     std::map<int, long> kill_at;  // scout id -> tick
     for (const auto& k : kills) {
       const auto at = k.find('@');
@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
       if (sched_setscheduler(0, SCHED_BATCH, &sp) != 0 && !quiet)
         std::fprintf(stderr, "escort-launch: cannot switch to SCHED_BATCH (%s); going on\n", std::strerror(errno));
     }
-    escort::dds::installStopSignals();
+    escort::wire::installStopSignals();
     const auto shm_before = shmEntries();
     std::vector<Child> children;
     auto start = [&](const std::string& name, std::vector<std::string> args) {
@@ -249,11 +249,11 @@ int main(int argc, char** argv) {
     // Progress from escort/status; the scheduled kills. Quiet and without kills, the launcher joins
     // no domain: one participant fewer announcing itself to every other (discovery traffic grows
     // with the square of the participants) and no status samples to wake it.
-    std::unique_ptr<escort::dds::Participant> monitor_ptr;
+    std::unique_ptr<escort::wire::Participant> monitor_ptr;
     eprosima::fastdds::dds::DataReader* status_r = nullptr;
     if (!quiet || !kill_at.empty()) {
-      monitor_ptr = std::make_unique<escort::dds::Participant>(d, "escort-launch");
-      status_r = monitor_ptr->reader(monitor_ptr->topic<escort::msg::StatusPubSubType>(escort::dds::topic::kStatus));
+      monitor_ptr = std::make_unique<escort::wire::Participant>(d, "escort-launch");
+      status_r = monitor_ptr->reader(monitor_ptr->topic<escort::msg::StatusPubSubType>(escort::wire::topic::kStatus));
     }
     escort::msg::Status st;
     eprosima::fastdds::dds::SampleInfo info;
@@ -261,9 +261,11 @@ int main(int argc, char** argv) {
     bool failed = false;
     auto last_print = SteadyClock::now() - 10s;
     auto last_rss = SteadyClock::now(), last_wait = SteadyClock::now();
-    while (children[0].running && !escort::dds::stopRequested()) {
-      if (!status_r) std::this_thread::sleep_for(50ms);
-      else status_r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+    while (children[0].running && !escort::wire::stopRequested()) {
+      if (!status_r)
+        std::this_thread::sleep_for(50ms);
+      else
+        status_r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
       while (status_r && status_r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
         if (info.valid_data) {
           tick = static_cast<long>(st.tick());
@@ -314,7 +316,7 @@ int main(int argc, char** argv) {
     auto stop_all = [&](int sig, std::chrono::milliseconds grace) {
       for (auto& c : children)
         if (c.running) {
-          if (sig != 0 && !escort::dds::stopRequested())  // a process that outlives its mission is a defect: say so
+          if (sig != 0 && !escort::wire::stopRequested())  // a process that outlives its mission is a defect: say so
             std::fprintf(stderr, "escort-launch: %s (pid %d) has not exited; sending %s (its log: %s)\n",
                          c.name.c_str(), c.pid, sig == SIGTERM ? "SIGTERM" : "SIGKILL", c.log.c_str());
           ::kill(c.pid, sig);
@@ -334,7 +336,7 @@ int main(int argc, char** argv) {
         std::this_thread::sleep_for(20ms);
       }
     };
-    stop_all(0, escort::dds::stopRequested() ? 0ms : 8000ms);  // signal 0: only wait
+    stop_all(0, escort::wire::stopRequested() ? 0ms : 8000ms);  // signal 0: only wait
     stop_all(SIGTERM, 5000ms);
     stop_all(SIGKILL, 2000ms);
     // SIGKILL leaves Fast DDS shared-memory segments behind: remove the ones nobody holds.
@@ -355,7 +357,7 @@ int main(int argc, char** argv) {
       std::ofstream(rss_file) << j.dump(2) << "\n";
     }
     const auto& world = children[0];
-    if (escort::dds::stopRequested()) {
+    if (escort::wire::stopRequested()) {
       std::printf("stopped; logs in %s\n", logs.c_str());
       return 1;
     }

@@ -2,18 +2,19 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "escort/core/cli.hpp"
+#include "escort/app/cli.hpp"
+#include "escort/app/map_png.hpp"
 #include "escort/core/map_generator.hpp"
-#include "escort/core/map_io.hpp"
+#include "escort/core/render.hpp"
 #include "escort/core/terrain.hpp"
 
 int main(int argc, char** argv) {
-  return escort::runMain("escort-map", [&] {
+  return escort::app::runMain("escort-map", [&] {
     CLI::App app{
         "escort-map: generate, inspect and render escort terrain maps (8-bit PNG, paper encoding:\n"
         "0 obstacle, 1-127 off-street height, 128-255 street height)"};
     app.require_subcommand(1);
-    escort::ConfigOptions cfg;
+    escort::app::ConfigOptions cfg;
 
     auto* gen = app.add_subcommand("generate", "generate a seeded map like the paper's Fig. 2");
     std::uint64_t seed = 1;
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
     gen->add_option("--width", width, "width in cells (default: map.width, 250)")->check(CLI::Range(16, 8000));
     gen->add_option("--height", height, "height in cells (default: map.height, 1000)")->check(CLI::Range(16, 8000));
     gen->add_option("-o,--output", out, "output PNG")->required();
-    escort::addConfigOptions(*gen, cfg);
+    escort::app::addConfigOptions(*gen, cfg);
 
     auto* info = app.add_subcommand("info", "print sizes, class shares, start and goal as JSON");
     std::string in;
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
     render->add_option("-o,--output", out, "output PNG")->required();
     render->add_option("--scale", scale, "integer zoom")->check(CLI::Range(1, 16))->capture_default_str();
 
-    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+    if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
 
     if (*gen) {
       auto p = escort::mapGeneratorParams(cfg.load());
@@ -43,10 +44,10 @@ int main(int argc, char** argv) {
       if (width) p.width = width;
       if (height) p.height = height;
       const auto map = escort::generateMap(p);
-      escort::saveMapPng(map, out);
+      escort::app::saveMapPng(map, out);
       std::cout << "wrote " << out << " (" << map.width() << " x " << map.height() << ", seed " << seed << ")\n";
     } else if (*info) {
-      const auto map = escort::loadMapPng(in);
+      const auto map = escort::app::loadMapPng(in);
       const auto s = escort::terrainStats(map.cells);
       nlohmann::ordered_json j;
       j["file"] = in;
@@ -62,8 +63,8 @@ int main(int argc, char** argv) {
       j["digest"] = hex;
       std::cout << j.dump(2) << "\n";
     } else if (*render) {
-      const auto map = escort::loadMapPng(in);
-      escort::savePicturePng(escort::renderMap(map), out, scale);
+      const auto map = escort::app::loadMapPng(in);
+      escort::app::savePicturePng(escort::renderMap(map), out, scale);
       std::cout << "wrote " << out << "\n";
     }
     return 0;

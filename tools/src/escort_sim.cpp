@@ -8,18 +8,20 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "escort/core/cli.hpp"
+#include "escort/app/cli.hpp"
+#include "escort/app/map_png.hpp"
+#include "escort/app/report.hpp"
 #include "escort/core/error.hpp"
-#include "escort/core/map_io.hpp"
 #include "escort/core/mission.hpp"
+#include "escort/core/render.hpp"
 
 int main(int argc, char** argv) {
-  return escort::runMain("escort-sim", [&] {
+  return escort::app::runMain("escort-sim", [&] {
     CLI::App app{
         "escort-sim: run one convoy-escort mission in one process (lockstep, deterministic).\n"
         "Exit 0 when the convoy reaches the goal, 1 when the mission ends otherwise, 2 on bad input."};
-    escort::ConfigOptions cfg;
-    escort::addConfigOptions(app, cfg);
+    escort::app::ConfigOptions cfg;
+    escort::app::addConfigOptions(app, cfg);
     std::optional<long long> seed;
     std::optional<int> scouts;
     std::string map_file, report_file, picture_file;
@@ -32,20 +34,20 @@ int main(int argc, char** argv) {
     app.add_option("--picture", picture_file, "write a picture of the finished mission (PNG)");
     app.add_option("--picture-at", picture_at, "take the picture at this tick instead of at the end");
     app.add_flag("-q,--quiet", quiet, "no progress lines");
-    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+    if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
 
     auto config = cfg.load();
     if (seed) config.set("mission.seed", std::to_string(*seed));
     if (scouts) config.set("mission.scouts", std::to_string(*scouts));
     std::optional<escort::TerrainMap> map;
-    if (!map_file.empty()) map = escort::loadMapPng(map_file);
+    if (!map_file.empty()) map = escort::app::loadMapPng(map_file);
 
     escort::MissionRunner mission(config, std::move(map));
     const bool tty = isatty(STDERR_FILENO);
     const auto t0 = std::chrono::steady_clock::now();
     const auto& m = mission.run([&](const escort::TickInfo& t) {
       if (t.tick == picture_at && !picture_file.empty())
-        escort::savePicturePng(escort::renderMission(escort::pictureOf(mission)), picture_file, 1);
+        escort::app::savePicturePng(escort::renderMission(escort::pictureOf(mission)), picture_file, 1);
       if (quiet || (t.tick % (tty ? 10 : 200) != 0)) return;
       std::fprintf(stderr,
                    "%stick %5ld  to goal %7.1f cells  convoy contacts %3ld  scout contacts %4ld  scouts %2d  plan %s%s",
@@ -54,14 +56,14 @@ int main(int argc, char** argv) {
     });
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!quiet && tty) std::fprintf(stderr, "\n");
-    const auto report = mission.report();
+    const auto report = escort::app::reportJson(mission);
     if (!report_file.empty()) {
       std::ofstream out(report_file);
       if (!out) throw escort::UsageError("cannot write report " + report_file);
       out << report << "\n";
     }
     if (!picture_file.empty() && (picture_at < 0 || picture_at >= m.ticks))
-      escort::savePicturePng(escort::renderMission(escort::pictureOf(mission)), picture_file, 1);
+      escort::app::savePicturePng(escort::renderMission(escort::pictureOf(mission)), picture_file, 1);
     std::printf(
         "outcome %s after %ld ticks (%.2f s): path %.1f cells, %ld street deviations, convoy exposure %ld "
         "(%ld contacts), scout exposure %ld (%ld contacts), formation radial error %.2f cells\n",

@@ -17,10 +17,10 @@
 #include <thread>
 
 #include "convert.hpp"
-#include "escort/core/cli.hpp"
+#include "escort/app/cli.hpp"
 #include "escort/core/error.hpp"
-#include "escort/idl/dds.hpp"
-#include "escort/idl/escortPubSubTypes.h"
+#include "escort/msg/escortPubSubTypes.h"
+#include "escort/wire/dds.hpp"
 
 using namespace std::chrono_literals;
 namespace fdds = eprosima::fastdds::dds;
@@ -31,14 +31,14 @@ namespace {
 // Reads one topic, calling on_sample(json) for each sample, until count samples, the timeout or a
 // stop signal. Returns the number of samples seen.
 template <typename PubSubType, typename T>
-std::size_t readTopic(escort::dds::Participant& p, const std::string& name, std::size_t count, double timeout_s,
+std::size_t readTopic(escort::wire::Participant& p, const std::string& name, std::size_t count, double timeout_s,
                       const std::function<void(const nlohmann::ordered_json&)>& on_sample) {
   auto* reader = p.reader(p.topic<PubSubType>(name));
   const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
   std::size_t seen = 0;
   T sample;
   fdds::SampleInfo info;
-  while (!escort::dds::stopRequested() && (count == 0 || seen < count) &&
+  while (!escort::wire::stopRequested() && (count == 0 || seen < count) &&
          (timeout_s <= 0 || SteadyClock::now() < deadline)) {
     if (!reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 200'000'000))) continue;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
@@ -50,12 +50,12 @@ std::size_t readTopic(escort::dds::Participant& p, const std::string& name, std:
   return seen;
 }
 
-using Reader = std::function<std::size_t(escort::dds::Participant&, std::size_t, double,
+using Reader = std::function<std::size_t(escort::wire::Participant&, std::size_t, double,
                                          const std::function<void(const nlohmann::ordered_json&)>&)>;
 
 template <typename PubSubType, typename T>
 Reader makeReader(const char* name) {
-  return [name](escort::dds::Participant& p, std::size_t n, double secs,
+  return [name](escort::wire::Participant& p, std::size_t n, double secs,
                 const std::function<void(const nlohmann::ordered_json&)>& f) {
     return readTopic<PubSubType, T>(p, name, n, secs, f);
   };
@@ -63,7 +63,7 @@ Reader makeReader(const char* name) {
 
 const std::map<std::string, Reader>& readers() {
   namespace m = escort::msg;
-  namespace t = escort::dds::topic;
+  namespace t = escort::wire::topic;
   static const std::map<std::string, Reader> r = {
       {"clock", makeReader<m::ClockPubSubType, m::Clock>(t::kClock)},
       {"terrain", makeReader<m::TerrainTilePubSubType, m::TerrainTile>(t::kTerrain)},
@@ -134,7 +134,7 @@ class DiscoveryLog : public fdds::DomainParticipantListener {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return escort::runMain("escort-spy", [&] {
+  return escort::app::runMain("escort-spy", [&] {
     CLI::App app{
         "escort-spy: watch and poke escort's DDS topics.\nTopics: clock terrain intruders pose report team "
         "plan params status (the escort/ prefix is optional)."};
@@ -176,30 +176,30 @@ int main(int argc, char** argv) {
     pub->add_option("-n,--count", pub_count, "samples to send")->capture_default_str();
     pub->add_option("--interval", interval, "seconds between samples")->capture_default_str();
 
-    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
-    escort::dds::installStopSignals();
-    const int d = escort::dds::resolveDomain(domain);
+    if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
+    escort::wire::installStopSignals();
+    const int d = escort::wire::resolveDomain(domain);
 
     if (*list) {
       DiscoveryLog log;
-      escort::dds::Participant p(d, "escort-spy", &log);
+      escort::wire::Participant p(d, "escort-spy", &log);
       const auto until = SteadyClock::now() + std::chrono::duration<double>(list_s);
-      while (SteadyClock::now() < until && !escort::dds::stopRequested()) std::this_thread::sleep_for(50ms);
+      while (SteadyClock::now() < until && !escort::wire::stopRequested()) std::this_thread::sleep_for(50ms);
       std::cout << log.json().dump(2) << "\n";
       return 0;
     }
-    escort::dds::Participant p(d, "escort-spy");
+    escort::wire::Participant p(d, "escort-spy");
     if (*echo) {
       const auto n =
           readers().at(topicKey(topic))(p, count, timeout, [](const auto& j) { std::cout << j.dump() << std::endl; });
       return (timeout > 0 && n == 0) ? 1 : 0;
     }
     if (*wait) {
-      auto* r = p.reader(p.topic<escort::msg::StatusPubSubType>(escort::dds::topic::kStatus));
+      auto* r = p.reader(p.topic<escort::msg::StatusPubSubType>(escort::wire::topic::kStatus));
       const auto until = SteadyClock::now() + std::chrono::duration<double>(wait_timeout);
       escort::msg::Status st;
       fdds::SampleInfo info;
-      while (SteadyClock::now() < until && !escort::dds::stopRequested()) {
+      while (SteadyClock::now() < until && !escort::wire::stopRequested()) {
         r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
         while (r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
           if (info.valid_data && (static_cast<long>(st.tick()) >= wait_tick || st.phase() == escort::msg::FINISHED)) {
@@ -221,15 +221,15 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*pub) {
-      auto* writer = p.writer(p.topic<escort::msg::RobotPosePubSubType>(escort::dds::topic::kPose));
+      auto* writer = p.writer(p.topic<escort::msg::RobotPosePubSubType>(escort::wire::topic::kPose));
       // Wait (bounded) for a reader so that the first sample is not lost to discovery.
       for (int i = 0; i < 100; ++i) {
         fdds::PublicationMatchedStatus st;
         writer->get_publication_matched_status(st);
-        if (st.current_count > 0 || escort::dds::stopRequested()) break;
+        if (st.current_count > 0 || escort::wire::stopRequested()) break;
         std::this_thread::sleep_for(50ms);
       }
-      for (int i = 0; i < pub_count && !escort::dds::stopRequested(); ++i) {
+      for (int i = 0; i < pub_count && !escort::wire::stopRequested(); ++i) {
         escort::msg::RobotPose pose;
         pose.robot_id(id);
         pose.role(id == 0 ? escort::msg::CONVOY : escort::msg::SCOUT);

@@ -1,19 +1,20 @@
 // escort-world: the world authority of a distributed escort mission.
 #include <cstdio>
 
-#include "escort/core/cli.hpp"
+#include "escort/app/cli.hpp"
+#include "escort/app/map_png.hpp"
 #include "escort/core/map_generator.hpp"
-#include "escort/core/map_io.hpp"
-#include "escort/idl/dds.hpp"
+#include "escort/core/render.hpp"
+#include "escort/wire/dds.hpp"
 #include "world_app.hpp"
 
 int main(int argc, char** argv) {
-  return escort::runMain("escort-world", [&] {
+  return escort::app::runMain("escort-world", [&] {
     CLI::App app{
         "escort-world: the world authority of a distributed escort mission. Publishes the terrain\n"
         "(tiles), the clock and the intruders over DDS, scores the mission and writes the report."};
-    escort::ConfigOptions cfg;
-    escort::addConfigOptions(app, cfg);
+    escort::app::ConfigOptions cfg;
+    escort::app::addConfigOptions(app, cfg);
     std::optional<long long> seed;
     std::optional<int> domain, scouts;
     std::optional<double> rate;
@@ -37,17 +38,17 @@ int main(int argc, char** argv) {
                    "publish escort/status every this many ticks (default: ten times a second)")
         ->check(CLI::Range(1, 1000000));
     app.add_flag("-q,--quiet", opt.quiet, "no progress lines");
-    if (auto code = escort::parseArgs(app, argc, argv)) return *code;
+    if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
 
     auto config = cfg.load();
     if (seed) config.set("mission.seed", std::to_string(*seed));
     if (scouts) config.set("mission.scouts", std::to_string(*scouts));
-    opt.domain = escort::dds::resolveDomain(domain);
+    opt.domain = escort::wire::resolveDomain(domain);
     opt.scouts = static_cast<int>(config.getInt("mission.scouts"));
     opt.rate_hz = rate;
     auto map =
-        map_file.empty() ? escort::generateMap(escort::mapGeneratorParams(config)) : escort::loadMapPng(map_file);
-    escort::dds::installStopSignals();
+        map_file.empty() ? escort::generateMap(escort::mapGeneratorParams(config)) : escort::app::loadMapPng(map_file);
+    escort::wire::installStopSignals();
     escort::world::WorldApp world(config, std::move(map), opt);
     return world.run();
   });

@@ -8,11 +8,13 @@
 #include <fstream>
 #include <thread>
 
+#include "escort/app/map_png.hpp"
+#include "escort/app/report.hpp"
 #include "escort/core/error.hpp"
-#include "escort/core/map_io.hpp"
 #include "escort/core/mission.hpp"
-#include "escort/idl/convert.hpp"
-#include "escort/idl/escortPubSubTypes.h"
+#include "escort/core/render.hpp"
+#include "escort/msg/escortPubSubTypes.h"
+#include "escort/wire/convert.hpp"
 
 namespace escort::world {
 
@@ -105,24 +107,23 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
       opt_(std::move(options)),
       world_(std::move(map), params_),
       known_(world_.map().width(), world_.map().height(), 0) {
-  participant_ = std::make_unique<dds::Participant>(opt_.domain, "escort-world", &watch_);
+  participant_ = std::make_unique<wire::Participant>(opt_.domain, "escort-world", &watch_);
   auto& p = *participant_;
-  clock_w_ = p.writer(p.topic<msg::ClockPubSubType>(dds::topic::kClock));
-  terrain_w_ = p.writer(p.topic<msg::TerrainTilePubSubType>(dds::topic::kTerrain));
-  intruders_w_ = p.writer(p.topic<msg::IntrudersPubSubType>(dds::topic::kIntruders));
-  status_w_ = p.writer(p.topic<msg::StatusPubSubType>(dds::topic::kStatus));
+  clock_w_ = p.writer(p.topic<msg::ClockPubSubType>(wire::topic::kClock));
+  terrain_w_ = p.writer(p.topic<msg::TerrainTilePubSubType>(wire::topic::kTerrain));
+  intruders_w_ = p.writer(p.topic<msg::IntrudersPubSubType>(wire::topic::kIntruders));
+  status_w_ = p.writer(p.topic<msg::StatusPubSubType>(wire::topic::kStatus));
   // The listener tells its readers apart by pointer: it is attached once it knows them.
   if (!opt_.picture_file.empty()) {  // the picture needs the plan and what was sensed
-    plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(dds::topic::kPlan));
-    report_r_ = p.reader(p.topic<msg::ReportPubSubType>(dds::topic::kReport));
+    plan_r_ = p.reader(p.topic<msg::PlanPubSubType>(wire::topic::kPlan));
+    report_r_ = p.reader(p.topic<msg::ReportPubSubType>(wire::topic::kReport));
   }
-  team_r_ = p.reader(p.topic<msg::TeamPosesPubSubType>(dds::topic::kTeam));
+  team_r_ = p.reader(p.topic<msg::TeamPosesPubSubType>(wire::topic::kTeam));
   watch_.setReaders(team_r_, report_r_);
   team_r_->set_listener(&watch_, fdds::StatusMask::data_available());
   if (report_r_) report_r_->set_listener(&watch_, fdds::StatusMask::data_available());
-  pose_r_ =
-      p.reader(p.topic<msg::RobotPosePubSubType>(dds::topic::kPose), &watch_,
-               fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
+  pose_r_ = p.reader(p.topic<msg::RobotPosePubSubType>(wire::topic::kPose), &watch_,
+                     fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
 }
 
 WorldApp::~WorldApp() = default;
@@ -136,16 +137,16 @@ void WorldApp::drainPoses(std::uint64_t tick, std::map<int, RobotState>* got, bo
         for (auto i : s.cells)
           if (i < known_.size()) known_.at(i) = 1;
         break;
-      case PoseInbox::Source::POSE:  // a hello, or the pose a robot rewrites for its liveliness
+      case PoseInbox::Source::POSE:                    // a hello, or the pose a robot rewrites for its liveliness
         if (id == kConvoyId) convoy_suspect_.reset();  // alive after all
         watch_.bind(s.publication, id);
-        if (m.tick() == msg::HELLO_TICK && !current_.count(id)) joining_[id] = dds::fromMsg(m);
+        if (m.tick() == msg::HELLO_TICK && !current_.count(id)) joining_[id] = wire::fromMsg(m);
         break;
       case PoseInbox::Source::TEAM:
         if (id == kConvoyId) convoy_suspect_.reset();
         if (!got || !(s.team_tick == tick || opt_.rate_hz)) break;  // free-running: the latest
         if (team_came) *team_came = true;
-        if (current_.count(id)) (*got)[id] = dds::fromMsg(m);
+        if (current_.count(id)) (*got)[id] = wire::fromMsg(m);
         break;
     }
   }
@@ -174,7 +175,7 @@ void WorldApp::dropDead() {
     joining_.erase(id);
     if (current_.erase(id) && !opt_.quiet)
       std::fprintf(stderr, "escort-world: %s lost (liveliness / participant gone); dropped from the roster\n",
-                   dds::robotParticipantName(id).c_str());
+                   wire::robotParticipantName(id).c_str());
   }
 }
 
@@ -183,10 +184,10 @@ void WorldApp::publishClock(std::uint64_t tick, bool finished) {
   c.tick(tick);
   for (const auto& [id, s] : current_) {
     c.roster().push_back(id);
-    c.poses().push_back(dds::toMsg(s, tick - 1));
+    c.poses().push_back(wire::toMsg(s, tick - 1));
   }
   c.reporters(std::vector<int32_t>(reporters_.begin(), reporters_.end()));
-  for (const auto& s : world_.intruders()) c.intruders().push_back(dds::toMsg(s));
+  for (const auto& s : world_.intruders()) c.intruders().push_back(wire::toMsg(s));
   c.lockstep(!opt_.rate_hz.has_value());
   c.finished(finished);
   const auto t0 = SteadyClock::now();
@@ -198,7 +199,7 @@ void WorldApp::publishClock(std::uint64_t tick, bool finished) {
                  static_cast<unsigned long long>(tick), std::chrono::duration<double, std::milli>(took).count());
   // escort/intruders is for monitors (the robots sense from the clock): skip the copy, the
   // serialisation and the history work of every tick while nobody listens.
-  if (dds::matchedReaders(intruders_w_) > 0 || finished) {
+  if (wire::matchedReaders(intruders_w_) > 0 || finished) {
     msg::Intruders in;
     in.tick(tick);
     in.intruders(c.intruders());
@@ -225,7 +226,7 @@ void WorldApp::publishStatus(std::uint64_t tick, msg::MissionPhase phase, const 
 bool WorldApp::waitForTeam() {
   const auto deadline = SteadyClock::now() + std::chrono::duration<double>(opt_.wait_s);
   int last_count = -1;
-  while (!dds::stopRequested()) {
+  while (!wire::stopRequested()) {
     watch_.wait(0.05);
     drainPoses(0, nullptr, nullptr);
     dropDead();
@@ -250,14 +251,14 @@ bool WorldApp::waitForTeam() {
       break;
     }
   }
-  return !dds::stopRequested();
+  return !wire::stopRequested();
 }
 
 bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) {
   // Free-running: the latest relay of the team's poses within one period.
   const auto period_end = SteadyClock::now() + std::chrono::duration<double>(1.0 / *opt_.rate_hz);
   bool team_came = false;
-  while (!dds::stopRequested()) {
+  while (!wire::stopRequested()) {
     drainPoses(tick, &got, &team_came);
     dropDead();
     if (convoy_suspect_ && SteadyClock::now() - *convoy_suspect_ > std::chrono::seconds(5)) {
@@ -285,7 +286,7 @@ bool WorldApp::teamOf(std::uint64_t tick, std::map<int, RobotState>& got) {
     }
     if (!opt_.quiet)
       std::fprintf(stderr, "escort-world: %s did not act at tick %llu; dropped from the roster\n",
-                   dds::robotParticipantName(it->first).c_str(), static_cast<unsigned long long>(tick));
+                   wire::robotParticipantName(it->first).c_str(), static_cast<unsigned long long>(tick));
     it = current_.erase(it);
   }
   return true;
@@ -298,7 +299,7 @@ void WorldApp::startTick() {
 }
 
 void WorldApp::finishMission() {
-  const auto report = reportJson(world_.metrics(), config_.toJson(), params_.seed, params_.scouts);
+  const auto report = app::reportJson(world_.metrics(), config_, params_.seed, params_.scouts);
   if (!opt_.report_file.empty()) {
     std::ofstream out(opt_.report_file);
     if (!out) throw UsageError("cannot write report " + opt_.report_file);
@@ -317,7 +318,7 @@ void WorldApp::finishMission() {
       if (id != kConvoyId) pic.scouts.push_back(s);
     pic.intruders = world_.intruders();
     pic.params = params_;
-    savePicturePng(renderMission(pic), opt_.picture_file, 1);
+    app::savePicturePng(renderMission(pic), opt_.picture_file, 1);
   }
   if (!opt_.stats_file.empty() && !rtt_us_.empty()) {
     auto v = rtt_us_;
@@ -374,23 +375,23 @@ bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got)
 }
 
 int WorldApp::run() {
-  auto tiles = dds::toTiles(world_.map());
+  auto tiles = wire::toTiles(world_.map());
   for (auto& t : tiles)
     if (!terrain_w_->write(&t)) throw Error("DDS: write on escort/terrain failed");
   if (!opt_.quiet)
     std::fprintf(stderr, "escort-world: domain %d, map %d x %d published as %zu tiles, %s\n", opt_.domain,
                  world_.map().width(), world_.map().height(), tiles.size(), opt_.rate_hz ? "free-running" : "lockstep");
-  if (!waitForTeam()) return dds::stopRequested() ? 0 : 1;
+  if (!waitForTeam()) return wire::stopRequested() ? 0 : 1;
   current_ = joining_;
   joining_.clear();
   const auto mission_start = SteadyClock::now();
   if (opt_.rate_hz) {
-    for (; !dds::stopRequested(); ++k_) {
+    for (; !wire::stopRequested(); ++k_) {
       tick_start_ = SteadyClock::now();
       publishClock(k_, false);
       std::map<int, RobotState> got;
       if (!collectPoses(k_, got)) {
-        if (!dds::stopRequested()) world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));  // the convoy died
+        if (!wire::stopRequested()) world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));  // the convoy died
         break;
       }
       if (!finishTick(k_, got)) break;
@@ -403,7 +404,7 @@ int WorldApp::run() {
     // rejoin), and a receive thread stuck in a write hears nothing, so the world took the convoy
     // for dead (1 run in 16). Here the main thread waits and the world keeps listening.
     startTick();
-    while (!dds::stopRequested()) {
+    while (!wire::stopRequested()) {
       watch_.wait(0.02);
       std::map<int, RobotState> got;
       if (teamOf(k_, got)) {
@@ -420,7 +421,7 @@ int WorldApp::run() {
     }
   }
   const std::uint64_t k = k_;
-  if (dds::stopRequested() && world_.metrics().outcome == Outcome::RUNNING) {
+  if (wire::stopRequested() && world_.metrics().outcome == Outcome::RUNNING) {
     std::fprintf(stderr, "escort-world: stopped at tick %llu\n", static_cast<unsigned long long>(k));
     publishClock(k + 1, true);  // tell the robots, and let the sample reach them before leaving
     clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));

@@ -14,9 +14,9 @@
 
 #include "escort/core/config.hpp"
 #include "escort/core/world.hpp"
-#include "escort/idl/dds.hpp"
-#include "escort/idl/escort.h"
-#include "escort/idl/watch.hpp"
+#include "escort/msg/escort.h"
+#include "escort/wire/dds.hpp"
+#include "escort/wire/watch.hpp"
 
 namespace escort::world {
 
@@ -43,15 +43,15 @@ struct WorldOptions {
 /// team poses of the expected tick came (or a hello, or a death), instead of once per sample: each
 /// wake-up of a waiting thread costs two system calls and two context switches. Also the world's
 /// PeerWatch.
-class PoseInbox : public dds::PeerWatch {
+class PoseInbox : public wire::PeerWatch {
  public:
   enum class Source { POSE, TEAM, REPORT };
   struct Sample {
     Source source = Source::POSE;
-    msg::RobotPose pose;               ///< POSE, TEAM: a robot's pose
-    std::uint64_t team_tick = 0;       ///< TEAM: the tick relayed
+    msg::RobotPose pose;                                     ///< POSE, TEAM: a robot's pose
+    std::uint64_t team_tick = 0;                             ///< TEAM: the tick relayed
     eprosima::fastrtps::rtps::InstanceHandle_t publication;  ///< POSE: the pose writer
-    std::vector<std::uint32_t> cells;  ///< REPORT: the newly sensed cells
+    std::vector<std::uint32_t> cells;                        ///< REPORT: the newly sensed cells
   };
   /// @brief The readers of escort/team and escort/report (optional) whose samples this listener receives.
   void setReaders(eprosima::fastdds::dds::DataReader* team, eprosima::fastdds::dds::DataReader* report) {
@@ -115,7 +115,7 @@ class WorldApp {
   WorldOptions opt_;
   World world_;
   PoseInbox watch_;
-  std::unique_ptr<dds::Participant> participant_;
+  std::unique_ptr<wire::Participant> participant_;
   eprosima::fastdds::dds::DataWriter *clock_w_ = nullptr, *terrain_w_ = nullptr, *intruders_w_ = nullptr,
                                      *status_w_ = nullptr;
   eprosima::fastdds::dds::DataReader *pose_r_ = nullptr, *team_r_ = nullptr, *report_r_ = nullptr, *plan_r_ = nullptr;

@@ -4,7 +4,7 @@
 ///
 /// The schema (configSchema()) is the single source of truth; config/default.yaml mirrors it and a
 /// unit test keeps the two equal. Values come from the schema defaults, then a YAML file
-/// (--config FILE, nested maps flatten to dotted keys), then repeatable --set key=value.
+/// (escort::app::loadConfig: --config FILE), then repeatable --set key=value.
 /// An unknown key, a wrong type or an out-of-range value throws ConfigError naming the key and
 /// what is allowed.
 #include <cstdint>
@@ -40,11 +40,6 @@ class Config {
 
   /// @brief All schema defaults.
   Config();
-  /// @brief Defaults, overridden by @p yaml_file when non-empty, then by each "key=value".
-  static Config load(const std::string& yaml_file, const std::vector<std::string>& sets = {});
-
-  /// @brief Merges a YAML file. @throws ConfigError (file unreadable, bad YAML, bad key or value).
-  void mergeFile(const std::string& path);
   /// @brief Applies one "key=value". @throws ConfigError.
   void set(const std::string& assignment);
   /// @brief Sets @p key from its textual @p value. @throws ConfigError.
@@ -55,10 +50,8 @@ class Config {
   bool getBool(const std::string& key) const;
   const std::string& getString(const std::string& key) const;  ///< CHOICE keys
 
-  /// @brief The configuration as nested YAML text (loadable again).
-  std::string toYaml() const;
-  /// @brief The configuration as a flat JSON object text {"key": value, ...}.
-  std::string toJson() const;
+  /// @brief The value of @p key. @throws ConfigError for a key not in the schema.
+  const Value& value(const std::string& key) const;
 
  private:
   std::map<std::string, Value> values_;

@@ -18,7 +18,7 @@
 
 namespace escort {
 
-/// @brief Directory of the rule bases: $ESCORT_FUZZY_DIR, else the installed config/fuzzy.
+/// @brief Directory of the rule bases: $ESCORT_FUZZY_DIR, else dataDir()/fuzzy.
 std::string fuzzyRuleDir();
 
 /// @brief One Takagi-Sugeno engine with inputs and output in [-1, 1].

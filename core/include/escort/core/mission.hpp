@@ -58,6 +58,7 @@ class MissionRunner {
 
   long tick() const { return tick_; }
   bool finished() const { return world_.metrics().outcome != Outcome::RUNNING; }
+  const Config& config() const { return config_; }
   const MissionParams& params() const { return params_; }
   const World& world() const { return world_; }
   const ConvoyBrain& convoy() const { return convoy_; }
@@ -69,8 +70,6 @@ class MissionRunner {
   PlanResult lastPlan() const { return convoy_.fullPlan(); }
   const TickBreakdown& breakdown() const { return breakdown_; }
   const std::map<int, ScoutBrain>& scouts() const { return scouts_; }
-  /// @brief The report (JSON text).
-  std::string report() const;
 
  private:
   Config config_;
@@ -87,24 +86,5 @@ class MissionRunner {
   TickBreakdown breakdown_;
   long tick_ = 0;
 };
-
-/// @brief What a picture of a mission shows; filled from a MissionRunner or from DDS samples.
-struct MissionPicture {
-  const TerrainMap* map = nullptr;
-  const Grid<std::uint8_t>* known = nullptr;  ///< sensed cells (nullptr: all)
-  std::vector<Pose> trajectory;               ///< the convoy's positions so far
-  std::vector<Cell> plan;                     ///< its current plan
-  Pose convoy;
-  std::vector<RobotState> scouts;
-  std::vector<IntruderState> intruders;
-  MissionParams params;
-};
-
-/// @brief A picture of a mission (paper Fig. 12a-b): the terrain, dimmed where the team has not
-/// sensed it, the convoy's path so far in blue, its current plan in red, scouts in green with
-/// their sensor circles, intruders in red with theirs.
-Grid<std::uint32_t> renderMission(const MissionPicture& picture);
-/// @brief The picture of @p mission now.
-MissionPicture pictureOf(const MissionRunner& mission);
 
 }  // namespace escort

@@ -16,6 +16,9 @@ namespace escort {
 /// @brief Traversability class of a cell (paper section IV.C, "Traversibility Terrain").
 enum class Traversability : std::uint8_t { STREET, OFF_STREET, OBSTACLE };
 
+/// @brief Smallest accepted map edge, cells.
+inline constexpr int kMinMapSize = 16;
+
 /// @brief The terrain value reserved for obstacles.
 inline constexpr std::uint8_t kObstacle = 0;
 /// @brief The first street value; values below it (and above 0) are off-street.

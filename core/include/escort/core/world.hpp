@@ -86,7 +86,4 @@ class World {
   long radial_n_ = 0, spacing_n_ = 0;
 };
 
-/// @brief The report as JSON text: the metrics plus "config", "seed" and "trajectory_digest".
-std::string reportJson(const MissionMetrics& m, const std::string& config_json, std::uint64_t seed, int scouts);
-
 }  // namespace escort

@@ -1,10 +1,10 @@
-#include "escort/idl/convert.hpp"
+#include "escort/wire/convert.hpp"
 
 #include <algorithm>
 
 #include "escort/core/error.hpp"
 
-namespace escort::dds {
+namespace escort::wire {
 
 // The core's enums and the IDL's are converted by value: keep them in the same order.
 static_assert(static_cast<int>(Behaviour::STOPPED) == msg::STOPPED &&
@@ -166,4 +166,4 @@ TerrainMap TerrainAssembler::map() const {
   return map_;
 }
 
-}  // namespace escort::dds
+}  // namespace escort::wire

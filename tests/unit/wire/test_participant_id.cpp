@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "escort/idl/dds.hpp"
+#include "escort/wire/dds.hpp"
 
 namespace {
 
@@ -45,9 +45,9 @@ struct BoundPort {
 
 TEST(ParticipantId, startsFromTheSeed) {
   const eprosima::fastrtps::rtps::PortParameters p;
-  EXPECT_EQ(escort::dds::pickParticipantId(kDomain, p, 17), 17);
-  EXPECT_EQ(escort::dds::pickParticipantId(kDomain, p, 120 + 17), 17);  // ids 0..119
-  EXPECT_EQ(escort::dds::pickParticipantId(kDomain, p, 119), 119);
+  EXPECT_EQ(escort::wire::pickParticipantId(kDomain, p, 17), 17);
+  EXPECT_EQ(escort::wire::pickParticipantId(kDomain, p, 120 + 17), 17);  // ids 0..119
+  EXPECT_EQ(escort::wire::pickParticipantId(kDomain, p, 119), 119);
 }
 
 TEST(ParticipantId, skipsIdsWhosePortsAreBound) {
@@ -55,8 +55,8 @@ TEST(ParticipantId, skipsIdsWhosePortsAreBound) {
   BoundPort meta(metaPort(p, 30)), user(userPort(p, 31));
   ASSERT_GE(meta.fd, 0);
   ASSERT_GE(user.fd, 0);
-  EXPECT_EQ(escort::dds::pickParticipantId(kDomain, p, 30), 32);
-  EXPECT_EQ(escort::dds::pickParticipantId(kDomain, p, 31), 32);
+  EXPECT_EQ(escort::wire::pickParticipantId(kDomain, p, 30), 32);
+  EXPECT_EQ(escort::wire::pickParticipantId(kDomain, p, 31), 32);
 }
 
 TEST(ParticipantId, skipsTheIdOfAKilledParticipant) {
@@ -64,18 +64,18 @@ TEST(ParticipantId, skipsTheIdOfAKilledParticipant) {
   const std::string file = "/dev/shm/fastrtps_port" + std::to_string(metaPort(p, 40));
   std::ofstream(file) << "";
   ASSERT_TRUE(std::filesystem::exists(file));
-  EXPECT_EQ(escort::dds::pickParticipantId(kDomain, p, 40), 41);
+  EXPECT_EQ(escort::wire::pickParticipantId(kDomain, p, 40), 41);
   std::filesystem::remove(file);
-  EXPECT_EQ(escort::dds::pickParticipantId(kDomain, p, 40), 40);
+  EXPECT_EQ(escort::wire::pickParticipantId(kDomain, p, 40), 40);
 }
 
 TEST(ParticipantId, wrapsAroundAndKeepsPortsInTheDomainsRange) {
   const eprosima::fastrtps::rtps::PortParameters p;
   BoundPort last(metaPort(p, 119));
   ASSERT_GE(last.fd, 0);
-  EXPECT_EQ(escort::dds::pickParticipantId(kDomain, p, 119), 0);
+  EXPECT_EQ(escort::wire::pickParticipantId(kDomain, p, 119), 0);
   // Domain 232: ids past 62 would need ports above 65535.
-  const int id = escort::dds::pickParticipantId(232, p, 100);
+  const int id = escort::wire::pickParticipantId(232, p, 100);
   EXPECT_GE(id, 0);
   EXPECT_LE(p.portBase + p.domainIDGain * 232u + p.offsetd3 + p.participantIDGain * static_cast<unsigned>(id), 65535u);
 }

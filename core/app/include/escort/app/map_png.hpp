@@ -1,14 +1,13 @@
 #pragma once
-/// @file map_io.hpp
-/// @brief PNG load and save of the terrain layer, and a colour rendering like the paper's Fig. 1.
+/// @file map_png.hpp
+/// @brief PNG files: the terrain layer (paper encoding, 8-bit grayscale) and RGB pictures.
+#include <cstdint>
 #include <string>
 
+#include "escort/core/grid.hpp"
 #include "escort/core/terrain.hpp"
 
-namespace escort {
-
-/// @brief Smallest accepted map edge, cells.
-inline constexpr int kMinMapSize = 16;
+namespace escort::app {
 
 /// @brief Loads an 8-bit single-channel PNG (paper encoding); start and goal by findEndpoints().
 /// @throws MapError naming the file and the problem: missing, unreadable, not 8-bit
@@ -18,12 +17,8 @@ TerrainMap loadMapPng(const std::string& path);
 /// @brief Saves the terrain layer as an 8-bit grayscale PNG. @throws MapError on failure.
 void saveMapPng(const TerrainMap& map, const std::string& path);
 
-/// @brief RGB picture of the terrain (0xRRGGBB a cell): hill-shaded desert
-/// off-street, grey streets, dark obstacles, start green and goal red.
-Grid<std::uint32_t> renderMap(const TerrainMap& map);
-
-/// @brief Saves an RGB picture (0xRRGGBB a cell) as PNG, scaled by an integer factor.
-/// @throws MapError on failure.
+/// @brief Saves an RGB picture (0xRRGGBB a cell, core/render.hpp) as PNG, scaled by an integer
+/// factor. @throws MapError on failure.
 void savePicturePng(const Grid<std::uint32_t>& rgb, const std::string& path, int scale = 1);
 
-}  // namespace escort
+}  // namespace escort::app

@@ -18,7 +18,7 @@
 #include <optional>
 #include <string>
 
-namespace escort::dds {
+namespace escort::wire {
 
 /// @brief Topic names (DESIGN.md); each is also the name of its QoS profile in escort_qos.xml.
 namespace topic {
@@ -40,7 +40,7 @@ inline constexpr int kMaxDomain = 232;
 /// @throws UsageError when the value is not an integer in [0, kMaxDomain].
 int resolveDomain(std::optional<int> cli);
 
-/// @brief Path of the QoS profile file: $ESCORT_QOS_FILE, else the installed config/escort_qos.xml.
+/// @brief Path of the QoS profile file: $ESCORT_QOS_FILE, else dataDir()/escort_qos.xml.
 std::string qosFile();
 
 /// @brief Throws escort::Error naming @p what when @p rc is not RETCODE_OK.
@@ -107,4 +107,4 @@ void installStopSignals();
 /// @brief True once SIGINT or SIGTERM arrived.
 bool stopRequested();
 
-}  // namespace escort::dds
+}  // namespace escort::wire

@@ -4,11 +4,13 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "escort/app/map_png.hpp"
 #include "escort/core/error.hpp"
 #include "escort/core/map_generator.hpp"
-#include "escort/core/map_io.hpp"
+#include "escort/core/render.hpp"
 
 using namespace escort;
+using namespace escort::app;
 namespace fs = std::filesystem;
 
 namespace {
@@ -25,7 +27,7 @@ void expectMapError(const std::string& path, const std::string& fragment) {
 }
 }  // namespace
 
-TEST(MapIo, roundTripsEveryByte) {
+TEST(MapPng, roundTripsEveryByte) {
   MapGeneratorParams p;
   p.seed = 11;
   const auto m = generateMap(p);
@@ -37,33 +39,33 @@ TEST(MapIo, roundTripsEveryByte) {
   EXPECT_EQ(back.goal, m.goal);
 }
 
-TEST(MapIo, missingFileIsAClearError) { expectMapError(tmp("does_not_exist.png"), "no such map file"); }
+TEST(MapPng, missingFileIsAClearError) { expectMapError(tmp("does_not_exist.png"), "no such map file"); }
 
-TEST(MapIo, colourImageIsRejected) {
+TEST(MapPng, colourImageIsRejected) {
   const auto path = tmp("colour.png");
   cv::imwrite(path, cv::Mat(64, 64, CV_8UC3, cv::Scalar(200, 200, 200)));
   expectMapError(path, "8-bit single-channel");
 }
 
-TEST(MapIo, sixteenBitImageIsRejected) {
+TEST(MapPng, sixteenBitImageIsRejected) {
   const auto path = tmp("deep.png");
   cv::imwrite(path, cv::Mat(64, 64, CV_16UC1, cv::Scalar(300)));
   expectMapError(path, "16-bit");
 }
 
-TEST(MapIo, tooSmallImageIsRejected) {
+TEST(MapPng, tooSmallImageIsRejected) {
   const auto path = tmp("small.png");
   cv::imwrite(path, cv::Mat(8, 64, CV_8UC1, cv::Scalar(200)));
   expectMapError(path, "at least 16 x 16");
 }
 
-TEST(MapIo, notAnImageIsRejected) {
+TEST(MapPng, notAnImageIsRejected) {
   const auto path = tmp("text.png");
   { std::ofstream(path) << "hello"; }
   expectMapError(path, "not a readable image");
 }
 
-TEST(MapIo, edgeWithoutTraversableCellIsRejected) {
+TEST(MapPng, edgeWithoutTraversableCellIsRejected) {
   const auto path = tmp("walled.png");
   cv::Mat img(32, 32, CV_8UC1, cv::Scalar(200));
   img.row(0).setTo(0);
@@ -71,11 +73,8 @@ TEST(MapIo, edgeWithoutTraversableCellIsRejected) {
   expectMapError(path, "short edge");
 }
 
-TEST(MapIo, renderMarksStartAndGoal) {
-  const auto m = generateMap({});
-  const auto rgb = renderMap(m);
-  EXPECT_EQ(rgb[m.start], 0x1FA83Cu);
-  EXPECT_EQ(rgb[m.goal], 0xD42A2Au);
+TEST(MapPng, savesAPictureScaled) {
+  const auto rgb = renderMap(generateMap({}));
   const auto path = tmp("render.png");
   savePicturePng(rgb, path, 2);
   const auto img = cv::imread(path, cv::IMREAD_UNCHANGED);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "escort/app/config_file.hpp"
 #include "escort/core/config.hpp"
 #include "escort/core/error.hpp"
 
@@ -59,26 +60,26 @@ TEST(Config, defaultYamlMirrorsTheSchemaExactly) {
       ++n;
     }
   EXPECT_EQ(n, configSchema().size());
-  EXPECT_NO_THROW(Config::load(path));
+  EXPECT_NO_THROW(app::loadConfig(path));
 }
 
 TEST(Config, setOverridesAndFileMerges) {
-  auto c = Config::load(writeTmp("a.yaml", "scout:\n  r_scout: 40\nplanner:\n  unknown: pessimistic\n"),
-                        {"weights.gradient=2.5", "mission.scouts=3"});
+  auto c = app::loadConfig(writeTmp("a.yaml", "scout:\n  r_scout: 40\nplanner:\n  unknown: pessimistic\n"),
+                           {"weights.gradient=2.5", "mission.scouts=3"});
   EXPECT_DOUBLE_EQ(c.getDouble("scout.r_scout"), 40);
   EXPECT_EQ(c.getString("planner.unknown"), "pessimistic");
   EXPECT_DOUBLE_EQ(c.getDouble("weights.gradient"), 2.5);
   EXPECT_EQ(c.getInt("mission.scouts"), 3);
   // toYaml is loadable again and round-trips.
-  auto d = Config::load(writeTmp("b.yaml", c.toYaml()));
-  EXPECT_EQ(d.toJson(), c.toJson());
+  auto d = app::loadConfig(writeTmp("b.yaml", app::configYaml(c)));
+  EXPECT_EQ(app::configJson(d), app::configJson(c));
 }
 
 TEST(Config, unknownKeyIsNamed) {
   EXPECT_NE(errorOf([] { Config().set("scout.speed=3"); }).find("unknown configuration key 'scout.speed'"),
             std::string::npos);
   const auto f = writeTmp("c.yaml", "convoy:\n  colour: red\n");
-  const auto e = errorOf([&] { Config::load(f); });
+  const auto e = errorOf([&] { app::loadConfig(f); });
   EXPECT_NE(e.find("convoy.colour"), std::string::npos) << e;
   EXPECT_NE(e.find(f), std::string::npos) << e;
 }
@@ -99,7 +100,8 @@ TEST(Config, outOfRangeNamesKeyAndAllowedRange) {
 }
 
 TEST(Config, badFilesAreErrors) {
-  EXPECT_NE(errorOf([] { Config::load("/nonexistent/escort.yaml"); }).find("cannot open"), std::string::npos);
-  EXPECT_NE(errorOf([] { Config::load(writeTmp("d.yaml", "a: [1, 2\n")); }).find("not valid YAML"), std::string::npos);
+  EXPECT_NE(errorOf([] { app::loadConfig("/nonexistent/escort.yaml"); }).find("cannot open"), std::string::npos);
+  EXPECT_NE(errorOf([] { app::loadConfig(writeTmp("d.yaml", "a: [1, 2\n")); }).find("not valid YAML"),
+            std::string::npos);
   EXPECT_NE(errorOf([] { Config().set("novalue"); }).find("key=value"), std::string::npos);
 }

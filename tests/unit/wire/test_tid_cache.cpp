@@ -9,12 +9,12 @@
 #include <thread>
 #include <vector>
 
-namespace escort::dds::detail {
+namespace escort::wire::detail {
 int tidCacheAnchor();
 }
 
 TEST(TidCache, isTheSyscallEveryLibrarySees) {
-  ASSERT_EQ(escort::dds::detail::tidCacheAnchor(), 1);
+  ASSERT_EQ(escort::wire::detail::tidCacheAnchor(), 1);
   void* first = dlsym(RTLD_DEFAULT, "syscall");
   void* libc = dlsym(RTLD_NEXT, "syscall");
   ASSERT_NE(first, nullptr);

@@ -11,9 +11,9 @@
 #include "escort/core/mission_params.hpp"
 #include "escort/core/planner.hpp"
 #include "escort/core/terrain.hpp"
-#include "escort/idl/escort.h"
+#include "escort/msg/escort.h"
 
-namespace escort::dds {
+namespace escort::wire {
 
 msg::RobotPose toMsg(const RobotState& s, std::uint64_t tick);
 RobotState fromMsg(const msg::RobotPose& m);
@@ -52,4 +52,4 @@ class TerrainAssembler {
   std::uint64_t digest_ = 0;
 };
 
-}  // namespace escort::dds
+}  // namespace escort::wire

@@ -1,10 +1,10 @@
-#include "escort/idl/watch.hpp"
+#include "escort/wire/watch.hpp"
 
 #include <fastrtps/rtps/participant/ParticipantDiscoveryInfo.h>
 
 #include <cstdlib>
 
-namespace escort::dds {
+namespace escort::wire {
 
 std::string robotParticipantName(int robot_id) {
   return robot_id == 0 ? "escort-convoy" : "escort-scout-" + std::to_string(robot_id);
@@ -58,4 +58,4 @@ void PeerWatch::on_participant_discovery(eprosima::fastdds::dds::DomainParticipa
   }
 }
 
-}  // namespace escort::dds
+}  // namespace escort::wire

@@ -1,10 +1,10 @@
-#include "escort/core/cli.hpp"
+#include "escort/app/cli.hpp"
 
 #include <iostream>
 
 #include "escort/core/error.hpp"
 
-namespace escort {
+namespace escort::app {
 
 void addConfigOptions(CLI::App& app, ConfigOptions& options) {
   app.add_option("--config", options.file, "YAML configuration file (every key: config/default.yaml)");
@@ -18,7 +18,7 @@ std::optional<int> parseArgs(CLI::App& app, int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return code == 0 ? kExitOk : kExitBadInput;
   }
   return std::nullopt;
 }
@@ -28,11 +28,11 @@ int runMain(const std::string& program, const std::function<int()>& body) {
     return body();
   } catch (const Error& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << program << ": fatal: " << e.what() << "\n";
-    return 1;
+    return kExitFailure;
   }
 }
 
-}  // namespace escort
+}  // namespace escort::app

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace escort::dds {
+namespace escort::wire {
 
 /// @brief Participant names of escort's processes: "escort-convoy", "escort-scout-<id>", ...
 std::string robotParticipantName(int robot_id);
@@ -42,4 +42,4 @@ class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
   std::set<std::string> present_;
 };
 
-}  // namespace escort::dds
+}  // namespace escort::wire

@@ -35,10 +35,10 @@ SyscallFn libcSyscall() {
 
 }  // namespace
 
-namespace escort::dds::detail {
+namespace escort::wire::detail {
 /// @brief Referenced by dds.cpp so that this object (and its syscall) is linked into every program.
 int tidCacheAnchor() { return 1; }
-}  // namespace escort::dds::detail
+}  // namespace escort::wire::detail
 
 extern "C" long syscall(long number, ...) {
   if (number == SYS_gettid) {

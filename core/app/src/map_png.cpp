@@ -1,14 +1,13 @@
-#include "escort/core/map_io.hpp"
+#include "escort/app/map_png.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "escort/core/error.hpp"
 
-namespace escort {
+namespace escort::app {
 
 TerrainMap loadMapPng(const std::string& path) {
   if (!std::filesystem::exists(path)) throw MapError(path + ": no such map file");
@@ -46,38 +45,6 @@ void saveMapPng(const TerrainMap& map, const std::string& path) {
   writePng(cv::Mat(map.height(), map.width(), CV_8UC1, const_cast<std::uint8_t*>(map.cells.data())), path);
 }
 
-Grid<std::uint32_t> renderMap(const TerrainMap& map) {
-  Grid<std::uint32_t> rgb(map.width(), map.height(), 0);
-  auto pack = [](double r, double g, double b) {
-    auto c = [](double v) { return static_cast<std::uint32_t>(std::clamp(v, 0.0, 255.0)); };
-    return (c(r) << 16) | (c(g) << 8) | c(b);
-  };
-  for (int y = 0; y < map.height(); ++y)
-    for (int x = 0; x < map.width(); ++x) {
-      const auto v = map.cells(x, y);
-      const double h = heightOf(v);
-      // Hill shading: light from the north-west.
-      auto hh = [&](int xx, int yy) { return map.cells.inside(xx, yy) ? heightOf(map.cells(xx, yy)) : h; };
-      const double shade = std::clamp(1.0 + 6.0 * (hh(x - 1, y - 1) - hh(x + 1, y + 1)), 0.6, 1.25);
-      std::uint32_t c;
-      if (isObstacle(v))
-        c = pack(70, 62, 58);
-      else if (isStreet(v))
-        c = pack((150 + 60 * h) * shade, (150 + 60 * h) * shade, (145 + 60 * h) * shade);
-      else
-        c = pack((196 + 40 * h) * shade, (164 + 40 * h) * shade, (112 + 30 * h) * shade);
-      rgb(x, y) = c;
-    }
-  auto mark = [&](Cell c, std::uint32_t colour) {
-    for (int dy = -3; dy <= 3; ++dy)
-      for (int dx = -3; dx <= 3; ++dx)
-        if (dx * dx + dy * dy <= 9 && rgb.inside(c.x + dx, c.y + dy)) rgb(c.x + dx, c.y + dy) = colour;
-  };
-  mark(map.start, 0x1FA83Cu);
-  mark(map.goal, 0xD42A2Au);
-  return rgb;
-}
-
 void savePicturePng(const Grid<std::uint32_t>& rgb, const std::string& path, int scale) {
   cv::Mat img(rgb.height(), rgb.width(), CV_8UC3);
   for (int y = 0; y < rgb.height(); ++y)
@@ -89,4 +56,4 @@ void savePicturePng(const Grid<std::uint32_t>& rgb, const std::string& path, int
   writePng(img, path);
 }
 
-}  // namespace escort
+}  // namespace escort::app

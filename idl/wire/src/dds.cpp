@@ -1,4 +1,4 @@
-#include "escort/idl/dds.hpp"
+#include "escort/wire/dds.hpp"
 
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <netinet/in.h>
@@ -19,17 +19,16 @@
 #include <thread>
 #include <vector>
 
+#include "escort/core/data_dir.hpp"
 #include "escort/core/error.hpp"
 
-#ifndef ESCORT_QOS_DEFAULT
-#define ESCORT_QOS_DEFAULT "config/escort_qos.xml"
-#endif
+namespace escort::wire {
 
-namespace escort::dds {
-
+#ifdef ESCORT_TID_CACHE
 namespace detail {
 int tidCacheAnchor();  // tid_cache.cpp: its syscall() must be linked wherever a participant is
 }
+#endif
 
 using namespace eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
@@ -51,7 +50,7 @@ int resolveDomain(std::optional<int> cli) {
 
 std::string qosFile() {
   if (const char* env = std::getenv("ESCORT_QOS_FILE"); env && *env) return env;
-  return ESCORT_QOS_DEFAULT;
+  return dataDir() + "/escort_qos.xml";
 }
 
 void check(ReturnCode_t rc, const std::string& what) {
@@ -115,7 +114,9 @@ int matchedReaders(DataWriter* writer) {
 
 Participant::Participant(int domain, const std::string& name, DomainParticipantListener* listener) : domain_(domain) {
   loadProfiles();
+#ifdef ESCORT_TID_CACHE
   (void)detail::tidCacheAnchor();
+#endif
   auto* factory = DomainParticipantFactory::get_instance();
   const std::string transport = std::getenv("ESCORT_TRANSPORT") ? std::getenv("ESCORT_TRANSPORT") : "";
   const bool lossy = transport.rfind("lossy:", 0) == 0;
@@ -148,7 +149,8 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
   // participant's listener (data_on_readers even instead of a reader's own on_data_available).
   participant_ = factory->create_participant(
       domain, qos, listener,
-      listener ? StatusMask::all() >> StatusMask::data_on_readers() >> StatusMask::data_available() : StatusMask::none());
+      listener ? StatusMask::all() >> StatusMask::data_on_readers() >> StatusMask::data_available()
+               : StatusMask::none());
   if (!participant_) throw Error("DDS: cannot create participant '" + name + "' on domain " + std::to_string(domain));
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
@@ -221,4 +223,4 @@ void installStopSignals() {
 
 bool stopRequested() { return g_stop.load(); }
 
-}  // namespace escort::dds
+}  // namespace escort::wire

@@ -1,0 +1,79 @@
+#include "escort/app/config_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "escort/core/error.hpp"
+
+namespace escort::app {
+namespace {
+
+void flatten(const YAML::Node& node, const std::string& prefix, std::vector<std::pair<std::string, YAML::Node>>& out,
+             const std::string& path) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      const auto name = kv.first.as<std::string>();
+      flatten(kv.second, prefix.empty() ? name : prefix + "." + name, out, path);
+    }
+  } else if (node.IsScalar()) {
+    out.emplace_back(prefix, node);
+  } else if (!node.IsNull()) {
+    throw ConfigError(path + ": " + prefix + " must be a scalar value or a map");
+  }
+}
+
+}  // namespace
+
+Config loadConfig(const std::string& yaml_file, const std::vector<std::string>& sets) {
+  Config c;
+  if (!yaml_file.empty()) mergeConfigFile(c, yaml_file);
+  for (const auto& s : sets) c.set(s);
+  return c;
+}
+
+void mergeConfigFile(Config& config, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open configuration file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": not valid YAML: " + e.what());
+  }
+  std::vector<std::pair<std::string, YAML::Node>> flat;
+  if (!root.IsNull()) {
+    if (!root.IsMap()) throw ConfigError(path + ": the top level must be a map of keys");
+    flatten(root, "", flat, path);
+  }
+  for (const auto& [key, node] : flat) config.set(key, node.Scalar(), path);
+}
+
+std::string configYaml(const Config& config) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  std::string section;
+  for (const auto& k : configSchema()) {
+    const auto dot = k.key.find('.');
+    const auto sec = k.key.substr(0, dot);
+    if (sec != section) {
+      if (!section.empty()) out << YAML::EndMap;
+      out << YAML::Key << sec << YAML::Value << YAML::BeginMap;
+      section = sec;
+    }
+    out << YAML::Key << k.key.substr(dot + 1) << YAML::Value;
+    std::visit([&](const auto& v) { out << v; }, config.value(k.key));
+  }
+  if (!section.empty()) out << YAML::EndMap;
+  out << YAML::EndMap;
+  return out.c_str();
+}
+
+std::string configJson(const Config& config) {
+  nlohmann::ordered_json j;
+  for (const auto& k : configSchema()) std::visit([&](const auto& v) { j[k.key] = v; }, config.value(k.key));
+  return j.dump();
+}
+
+}  // namespace escort::app

@@ -1,0 +1,48 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "escort/app/report.hpp"
+#include "escort/core/mission.hpp"
+
+using namespace escort;
+
+namespace {
+Config seeded(int seed) {
+  Config c;
+  c.set("mission.seed", std::to_string(seed));
+  return c;
+}
+}  // namespace
+
+TEST(Report, isDeterministic) {
+  MissionRunner a(seeded(4)), b(seeded(4));
+  a.run();
+  b.run();
+  EXPECT_EQ(app::reportJson(a), app::reportJson(b));
+  MissionRunner c(seeded(5));
+  c.run();
+  EXPECT_NE(a.world().metrics().trajectory_digest, c.world().metrics().trajectory_digest);
+}
+
+TEST(Report, reportHasEveryField) {
+  Config c = seeded(2);
+  c.set("mission.scouts=4");
+  MissionRunner m(c);
+  m.run();
+  const auto j = nlohmann::json::parse(app::reportJson(m));
+  for (const char* k : {"outcome", "ticks", "convoy_path_length", "street_deviations", "convoy_exposure",
+                        "convoy_contacts", "scout_exposure", "scout_contacts", "scout_exposure_per_scout",
+                        "scout_contacts_per_scout", "formation", "config", "seed", "trajectory_digest"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  for (const char* k : {"radial_error_mean", "radial_error_max", "spacing_error_mean", "largest_uncovered_arc_mean",
+                        "largest_uncovered_arc_max"})
+    EXPECT_TRUE(j["formation"].contains(k)) << k;
+  EXPECT_EQ(j["scout_exposure_per_scout"].size(), 4u);
+  EXPECT_EQ(j["outcome"], "goal_reached");
+  EXPECT_GT(j["convoy_path_length"].get<double>(), 990.0);  // start and goal are 999 rows apart
+  EXPECT_EQ(j["config"]["mission.scouts"], 4);
+  long per = 0;
+  for (const auto& [id, v] : j["scout_contacts_per_scout"].items()) per += v.get<long>();
+  EXPECT_EQ(per, j["scout_contacts"].get<long>());
+}
