@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "escort/msg/escortPubSubTypes.h"
+#include "escort/wire/timing.hpp"
 #include "escort/wire/watch.hpp"
 
 namespace escort::robots {
@@ -67,7 +68,7 @@ void RobotLink::waitEvent(std::unique_lock<std::mutex>& held, double seconds) {
 
 void RobotLink::keepAlive() {
   const auto now = SteadyClock::now();
-  if (now - last_assert_ > std::chrono::milliseconds(250)) {
+  if (now - last_assert_ > wire::timing::kKeepAlive) {
     if (have_pose_) {
       if (!pose_w_->write(&last_pose_)) throw Error("DDS: write on escort/pose failed");
     } else {
@@ -115,26 +116,12 @@ TerrainMap RobotLink::waitTerrain() {
   throw WorldLost("stopped before the terrain arrived");
 }
 
-void RobotLink::waitUntil(const std::function<int()>& matched, int count, double max_s) {
-  const auto until = SteadyClock::now() + std::chrono::duration<double>(max_s);
-  while (!wire::stopRequested() && SteadyClock::now() < until && matched() < count) {
-    keepAlive();
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-}
-
 void RobotLink::waitMatched(fdds::DataWriter* writer, int count, double max_s) {
-  waitUntil([writer] { return wire::matchedReaders(writer); }, count, max_s);
+  wire::waitMatched(writer, count, max_s, [this] { keepAlive(); });
 }
 
 void RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {
-  waitUntil(
-      [reader] {
-        fdds::SubscriptionMatchedStatus st;
-        reader->get_subscription_matched_status(st);
-        return st.current_count;
-      },
-      count, max_s);
+  wire::waitMatched(reader, count, max_s, [this] { keepAlive(); });
 }
 
 void RobotLink::hello(const RobotState& s) {

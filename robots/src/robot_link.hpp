@@ -90,7 +90,6 @@ class RobotLink {
  private:
   void drainClock();
   /// @brief Polls @p matched (the current match count) until it reaches @p count or @p max_s passed.
-  void waitUntil(const std::function<int()>& matched, int count, double max_s);
 
   class ClockListener : public eprosima::fastdds::dds::DataReaderListener {
    public:

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
@@ -110,6 +111,33 @@ int matchedReaders(DataWriter* writer) {
   eprosima::fastdds::dds::PublicationMatchedStatus status;
   writer->get_publication_matched_status(status);
   return status.current_count;
+}
+
+int matchedWriters(DataReader* reader) {
+  SubscriptionMatchedStatus status;
+  reader->get_subscription_matched_status(status);
+  return status.current_count;
+}
+
+namespace {
+int waitFor(const std::function<int()>& matched, int count, double max_s, const std::function<void()>& idle) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_s);
+  int n = matched();
+  while (n < count && !stopRequested() && std::chrono::steady_clock::now() < until) {
+    if (idle) idle();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    n = matched();
+  }
+  return n;
+}
+}  // namespace
+
+int waitMatched(DataWriter* writer, int count, double max_s, const std::function<void()>& idle) {
+  return waitFor([writer] { return matchedReaders(writer); }, count, max_s, idle);
+}
+
+int waitMatched(DataReader* reader, int count, double max_s, const std::function<void()>& idle) {
+  return waitFor([reader] { return matchedWriters(reader); }, count, max_s, idle);
 }
 
 Participant::Participant(int domain, const std::string& name, DomainParticipantListener* listener) : domain_(domain) {

@@ -13,6 +13,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -54,6 +55,16 @@ int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters
 
 /// @brief How many readers @p writer is matched with now.
 int matchedReaders(eprosima::fastdds::dds::DataWriter* writer);
+/// @brief How many writers @p reader is matched with now.
+int matchedWriters(eprosima::fastdds::dds::DataReader* reader);
+
+/// @brief Waits until @p writer matches at least @p count readers, a stop is requested or @p max_s
+/// seconds pass, calling @p idle (if any) every 10 ms meanwhile. Returns the matched count.
+int waitMatched(eprosima::fastdds::dds::DataWriter* writer, int count, double max_s,
+                const std::function<void()>& idle = {});
+/// @brief The same for a reader and the writers it matches.
+int waitMatched(eprosima::fastdds::dds::DataReader* reader, int count, double max_s,
+                const std::function<void()>& idle = {});
 
 /// @brief One DomainParticipant with one publisher and one subscriber, owned for its lifetime.
 ///

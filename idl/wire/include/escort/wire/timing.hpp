@@ -1,0 +1,30 @@
+#pragma once
+/// @file timing.hpp
+/// @brief The DDS timings that must agree with each other and with config/escort_qos.xml
+/// (test_wire's Timing tests read the profile and compare). Why each: docs/performance.md.
+#include <chrono>
+
+namespace escort::wire::timing {
+
+using std::chrono::milliseconds;
+
+/// @brief Participant lease: a killed peer is noticed in about this long (Fast DDS's default is 20 s).
+inline constexpr milliseconds kParticipantLease{1000};
+/// @brief Participant announcement period, a quarter of the lease.
+inline constexpr milliseconds kLeaseAnnouncement{250};
+/// @brief escort/pose's MANUAL_BY_TOPIC liveliness lease: a robot that stops writing is lost after it.
+inline constexpr milliseconds kPoseLiveliness{1000};
+/// @brief escort/pose's DEADLINE period.
+inline constexpr milliseconds kPoseDeadline{2000};
+/// @brief A robot waiting for the world re-asserts its pose this often: well inside kPoseLiveliness.
+inline constexpr milliseconds kKeepAlive{250};
+/// @brief How long the world waits for a convoy whose liveliness was lost before it ends the mission.
+inline constexpr milliseconds kConvoyGrace{5000};
+/// @brief escort/clock's writer keeps samples this long for late repairs (disablePositiveAcks duration).
+inline constexpr milliseconds kClockKeepDuration{2000};
+
+static_assert(kKeepAlive < kPoseLiveliness, "an idle robot must re-assert its liveliness before its lease ends");
+static_assert(kLeaseAnnouncement * 2 <= kParticipantLease, "announce at least twice per lease");
+static_assert(kPoseLiveliness <= kPoseDeadline, "liveliness is the first to notice a silent robot");
+
+}  // namespace escort::wire::timing
