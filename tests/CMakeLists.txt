@@ -20,3 +20,9 @@ add_test(NAME test_netns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost/test
 set_tests_properties(test_netns PROPERTIES
   ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_DOMAIN=56"
   TIMEOUT 600 LABELS multihost RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+# The install tree runs on its own (cmake --install into a temporary prefix).
+add_test(NAME test_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh)
+set_tests_properties(test_install PROPERTIES
+  ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_BUILD_DIR=${CMAKE_BINARY_DIR};ESCORT_DOMAIN=68;ESCORT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  TIMEOUT 300 LABELS integration RUN_SERIAL TRUE)
