@@ -25,6 +25,10 @@ RobotLink::RobotLink(int domain, int robot_id, double wait_s, bool reports) : id
   started_ = last_assert_ = SteadyClock::now();
 }
 
+void publish(fdds::DataWriter* writer, void* sample) {
+  if (!writer->write(sample)) throw Error("DDS: write on " + writer->get_topic()->get_name() + " failed");
+}
+
 RobotLink::~RobotLink() { stopClock(); }
 
 void RobotLink::stopClock() {
@@ -32,33 +36,48 @@ void RobotLink::stopClock() {
     std::lock_guard<std::mutex> held(mutex_);
     clock_handler_ = nullptr;
   }
-  if (clock_r_) clock_r_->set_listener(nullptr);
+  // The handler is gone already, so a listener left attached loses nothing: say so, once.
+  if (clock_attached_ && clock_r_->set_listener(nullptr) != ReturnCode_t::RETCODE_OK)
+    std::fprintf(stderr, "%s: DDS: detaching the listener of escort/clock failed\n",
+                 wire::robotParticipantName(id_).c_str());
+  clock_attached_ = false;
 }
 
 void RobotLink::onClock(std::function<bool(const msg::Clock&)> handler) {
   clock_handler_ = std::move(handler);
-  clock_r_->set_listener(&clock_listener_, fdds::StatusMask::data_available());
+  wire::check(clock_r_->set_listener(&clock_listener_, fdds::StatusMask::data_available()),
+              "attaching the listener of escort/clock");
+  clock_attached_ = true;
   drainClock();
 }
 
+void RobotLink::fail(std::exception_ptr error) {
+  if (!handler_error_) handler_error_ = std::move(error);
+  event_.notify_all();
+}
+
 void RobotLink::drainClock() {
-  msg::Clock c;
-  fdds::SampleInfo info;
-  while (clock_r_->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
-    bool wake = false;
-    {
-      std::lock_guard<std::mutex> held(mutex_);
-      if (!clock_handler_ || handler_error_) continue;
-      try {
-        wake = clock_handler_(c);
-      } catch (...) {
-        handler_error_ = std::current_exception();
-        wake = true;
-      }
-    }
-    if (wake) event_.notify_all();
+  try {
+    takeEach<msg::Clock>(clock_r_, [this](const msg::Clock& c, const fdds::SampleInfo&) { deliverClock(c); });
+  } catch (...) {  // a failed take: the clock is lost (nothing may escape into Fast DDS)
+    std::lock_guard<std::mutex> held(mutex_);
+    fail(std::current_exception());
   }
+}
+
+void RobotLink::deliverClock(const msg::Clock& c) {
+  bool wake = false;
+  {
+    std::lock_guard<std::mutex> held(mutex_);
+    if (!clock_handler_ || handler_error_) return;
+    try {
+      wake = clock_handler_(c);
+    } catch (...) {
+      handler_error_ = std::current_exception();
+      wake = true;
+    }
+  }
+  if (wake) event_.notify_all();
 }
 
 void RobotLink::waitEvent(std::unique_lock<std::mutex>& held, double seconds) {
@@ -69,18 +88,17 @@ void RobotLink::waitEvent(std::unique_lock<std::mutex>& held, double seconds) {
 void RobotLink::keepAlive() {
   const auto now = SteadyClock::now();
   if (now - last_assert_ > wire::timing::kKeepAlive) {
-    if (have_pose_) {
-      if (!pose_w_->write(&last_pose_)) throw Error("DDS: write on escort/pose failed");
-    } else {
-      pose_w_->assert_liveliness();
-    }
+    if (have_pose_)
+      publish(pose_w_, &last_pose_);
+    else
+      wire::check(pose_w_->assert_liveliness(), "asserting the liveliness of escort/pose");
     last_assert_ = now;
   }
 }
 
 void RobotLink::checkWorld() {
   fdds::SubscriptionMatchedStatus st;
-  clock_r_->get_subscription_matched_status(st);
+  wire::check(clock_r_->get_subscription_matched_status(st), "reading the matched status of escort/clock");
   const auto now = SteadyClock::now();
   if (st.current_count > 0) {
     world_seen_ = true;
@@ -100,13 +118,11 @@ void RobotLink::checkWorld() {
 
 TerrainMap RobotLink::waitTerrain() {
   wire::TerrainAssembler assembler;
-  msg::TerrainTile t;
-  fdds::SampleInfo info;
   while (!wire::stopRequested()) {
     keepAlive();
     if (terrain_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000)))
-      while (terrain_r_->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK)
-        if (info.valid_data) assembler.add(t);
+      takeEach<msg::TerrainTile>(terrain_r_,
+                                 [&](const msg::TerrainTile& t, const fdds::SampleInfo&) { assembler.add(t); });
     if (assembler.complete()) return assembler.map();
     if (SteadyClock::now() - started_ > std::chrono::duration<double>(wait_s_))
       throw WorldLost("no terrain from escort-world on domain " + std::to_string(participant_->domain()) + " after " +
@@ -127,7 +143,7 @@ void RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {
 void RobotLink::hello(const RobotState& s) {
   last_pose_ = wire::toMsg(s, msg::HELLO_TICK);
   have_pose_ = true;
-  if (!pose_w_->write(&last_pose_)) throw Error("DDS: write on escort/pose failed");
+  publish(pose_w_, &last_pose_);
   last_assert_ = SteadyClock::now();
 }
 
@@ -135,7 +151,7 @@ void RobotLink::report(const RobotState& s, std::uint64_t tick, const MapPatch& 
                        const std::vector<IntruderSighting>& sightings) {
   if (!report_w_) throw Error("RobotLink: this robot writes no reports");
   auto m = wire::toMsg(s, tick, report_seq_++, patch, sightings);
-  if (!report_w_->write(&m)) throw Error("DDS: write on escort/report failed");
+  publish(report_w_, &m);
   last_pose_ = m.pose();
 }
 

@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <exception>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -30,6 +31,23 @@ class WorldLost : public Error {
   using Error::Error;
 };
 
+/// @brief Writes @p sample on @p writer. @throws Error naming the topic when the write fails (the
+/// sample is lost).
+void publish(eprosima::fastdds::dds::DataWriter* writer, void* sample);
+
+/// @brief Takes every sample waiting in @p reader and calls @p use(sample, info) on each valid one.
+/// @throws Error naming the topic when a take fails for another reason than no data left.
+template <typename Sample, typename Use>
+void takeEach(eprosima::fastdds::dds::DataReader* reader, Use&& use) {
+  Sample sample;
+  eprosima::fastdds::dds::SampleInfo info;
+  auto rc = reader->take_next_sample(&sample, &info);
+  for (; rc == ReturnCode_t::RETCODE_OK; rc = reader->take_next_sample(&sample, &info))
+    if (info.valid_data) use(sample, info);
+  if (rc != ReturnCode_t::RETCODE_NO_DATA) wire::check(rc, "take on " + reader->get_topicdescription()->get_name());
+}
+
+/// @brief One robot's link to the mission (see the file's brief).
 class RobotLink {
  public:
   /// @brief Joins @p domain as robot @p robot_id; waits at most @p wait_s for the world. With
@@ -43,15 +61,16 @@ class RobotLink {
   /// @brief Assembles the terrain from escort/terrain. @throws WorldLost after wait_s.
   TerrainMap waitTerrain();
   /// @brief From now on, every clock sample is handed to @p handler as it arrives, in Fast DDS's
-  /// receive thread (the samples already there first, in this thread). A robot that acts in the
-  /// thread that received its clock saves a thread hand-off per tick: the waiting main thread's
-  /// wake-up and sleep, two system calls and two context switches, which cost a scout about a sixth
-  /// of its CPU time in lockstep. The handler runs under lock() and must not block; what it throws
-  /// is rethrown by waitEvent(). Call without holding lock().
-  /// The handler returns true to wake the waiting thread (the mission finished).
+  /// receive thread (the samples already there first, in this thread): acting there saves a thread
+  /// hand-off per tick. The handler runs under lock() and must not block; what it throws is rethrown
+  /// by waitEvent(); it returns true to wake the waiting thread (the mission finished). Call without
+  /// lock(). @throws Error when the clock listener cannot be attached.
   void onClock(std::function<bool(const msg::Clock&)> handler);
   /// @brief No handler runs after this returns (waits for a running one). Call without lock().
   void stopClock();
+  /// @brief With lock() held: hands @p error, caught in a Fast DDS thread, to waitEvent(), which
+  /// rethrows it; the clock handler is not called again. The first error wins.
+  void fail(std::exception_ptr error);
   /// @brief The lock the clock handler runs under: hold it to touch what the handler touches.
   std::unique_lock<std::mutex> lock() { return std::unique_lock<std::mutex>(mutex_); }
   /// @brief With lock() held: waits at most @p seconds, or until a handler asked to wake this thread
@@ -77,10 +96,11 @@ class RobotLink {
   void setPose(const RobotState& s, std::uint64_t tick);
   /// @brief Rewrites the latest pose (hello or tick pose) on escort/pose if the last write is 250 ms
   /// old: the MANUAL_BY_TOPIC liveliness and the DEADLINE of the pose topic, and the robot's pose for
-  /// monitors and for a world that starts late.
+  /// monitors and for a world that starts late. @throws Error when the write or the assertion fails.
   void keepAlive();
   /// @brief @throws WorldLost when the world has gone. Never call it under lock(): it reads the
-  /// clock reader's status, whose lock Fast DDS holds while the clock handler runs.
+  /// clock reader's status, whose lock Fast DDS holds while the clock handler runs. @throws Error
+  /// when that status cannot be read.
   void checkWorld();
 
   /// @brief The pose of @p id in a clock (its pose at tick k-1), if any.
@@ -89,7 +109,7 @@ class RobotLink {
 
  private:
   void drainClock();
-  /// @brief Polls @p matched (the current match count) until it reaches @p count or @p max_s passed.
+  void deliverClock(const msg::Clock& c);
 
   class ClockListener : public eprosima::fastdds::dds::DataReaderListener {
    public:
@@ -103,6 +123,7 @@ class RobotLink {
   int id_;
   double wait_s_;
   std::function<bool(const msg::Clock&)> clock_handler_;
+  bool clock_attached_ = false;  // the clock listener is set on the clock reader
   std::exception_ptr handler_error_;
   std::mutex mutex_;
   std::condition_variable event_;

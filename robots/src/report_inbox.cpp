@@ -1,0 +1,33 @@
+#include "report_inbox.hpp"
+
+#include <algorithm>
+#include <tuple>
+
+#include "escort/wire/convert.hpp"
+
+namespace escort::robots {
+
+void ReportInbox::add(msg::Report&& m) {
+  auto& r = inbox_[{m.robot_id(), m.tick()}];
+  r.patch.cells = std::move(m.cell_index());
+  r.patch.values = std::move(m.value());
+  r.sightings = wire::sightingsOf(m);
+}
+
+std::vector<ScoutReport> ReportInbox::take(const std::vector<int>& ids, std::uint64_t tick, bool everything) {
+  std::vector<ScoutReport> out;
+  for (auto it = inbox_.begin(); it != inbox_.end();) {
+    const auto [id, t] = it->first;
+    const bool wanted = everything || (t == tick && std::find(ids.begin(), ids.end(), id) != ids.end());
+    if (wanted) out.push_back({id, static_cast<long>(t), std::move(it->second.patch), std::move(it->second.sightings)});
+    if (wanted || t <= tick)
+      it = inbox_.erase(it);
+    else
+      ++it;
+  }
+  std::sort(out.begin(), out.end(),
+            [](const auto& a, const auto& b) { return std::tie(a.tick, a.scout_id) < std::tie(b.tick, b.scout_id); });
+  return out;
+}
+
+}  // namespace escort::robots
