@@ -173,8 +173,7 @@ ConvoyApp::TeamTick ConvoyApp::rosterOf(const msg::Clock& clock) {
   return next;
 }
 
-// escort/plan is for monitors and the world's picture: walking the whole path is costly, so 10
-// times a second and on a change of status, while anyone listens (and the final plan, onClock()).
+// Only monitors and the picture read it, and walking the path is costly: 10 a second or on a new status.
 void ConvoyApp::publishPlan(std::uint64_t k, PlanStatus status) {
   const auto now = SteadyClock::now();
   if ((status != last_plan_status_ || now - last_plan_time_ >= std::chrono::milliseconds(100) || k == 0) &&
