@@ -26,3 +26,4 @@ add_test(NAME test_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test
 set_tests_properties(test_install PROPERTIES
   ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_BUILD_DIR=${CMAKE_BINARY_DIR};ESCORT_DOMAIN=68;ESCORT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   TIMEOUT 300 LABELS integration RUN_SERIAL TRUE)
+add_subdirectory(experiment)

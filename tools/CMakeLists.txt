@@ -22,3 +22,10 @@ add_executable(escort-ctl src/escort_ctl.cpp)
 target_link_libraries(escort-ctl PRIVATE escort::wire escort::app nlohmann_json::nlohmann_json)
 
 install(TARGETS escort-map escort-spy escort-sim escort-launch escort-ctl)
+
+# escort-experiment: the paper's studies (section V) on worker processes, their CSV files and figures.
+add_executable(escort-experiment
+  src/escort_experiment.cpp src/escort_experiment_spec.cpp src/escort_experiment_csv.cpp
+  src/escort_experiment_runner.cpp src/escort_experiment_summary.cpp src/escort_experiment_plot.cpp)
+target_link_libraries(escort-experiment PRIVATE escort::app yaml-cpp nlohmann_json::nlohmann_json)
+install(TARGETS escort-experiment)

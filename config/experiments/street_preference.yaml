@@ -1,0 +1,25 @@
+# Paper section V.C, Fig. 19-22: the influence of street preference, weights.traversability x team size.
+#   escort-experiment run config/experiments/street_preference.yaml --out results/street_preference
+# The swept weights are not in the paper's text (only on the figures' axes): from no preference (0)
+# to off-street ground costing 9x a street cell (1 + 8).
+study: street_preference
+repeats: 100
+seed_base: 1            # repeat r runs seed 1 + r: every cell sees the same 100 maps and intruders
+fixed:
+  map.width: 250        # section V: random maps of 250 x 1000
+  map.height: 1000
+  convoy.v_convoy: 1
+  convoy.r_convoy: 15
+  scout.r_scout: 30
+  scout.v_scout: 3
+  intruders.r_I: 15
+  intruders.v_I: 0.5
+  intruders.count: 15
+  weights.distance: 1
+  weights.gradient: 0
+  weights.distance_transform: 1
+linked:
+  scout.r_scout_detect: "3 * scout.r_scout"   # r_scoutIDetect = 3 r_scout
+sweep:
+  weights.traversability: [0, 1, 2, 4, 8]
+team_sizes: [0, 1, 2, 3, 4, 6, 8, 12, 16]
