@@ -167,6 +167,9 @@ void addRun(CLI::App& app, RunOptions& o) {
   run->add_flag("--dry-run", o.dry_run, "validate, count the cells and missions to run, write nothing");
   run->add_flag("-q,--quiet", o.quiet, "no progress and no statistics");
   run->footer(
+      "A spec (config/experiments/*.yaml): study NAME, repeats N, seed_base S (repeat r runs seed S + r),\n"
+      "fixed {key: value}, sweep {key: [values]}, team_sizes [scouts...], linked {key: \"3 * other.key\"};\n"
+      "keys are those of config/default.yaml. A mission is (cell, repeat); the cells: sweep values x team sizes.\n"
       "Writes DIR/spec.yaml, DIR/missions.csv (a row per mission as it finishes) and DIR/summary.csv.\n"
       "Exit 0 when every mission of the part ran (whatever their outcomes), 1 when interrupted or a mission\n"
       "failed to run, 2 for a bad spec (nothing written).");
@@ -188,6 +191,7 @@ int main(int argc, char** argv) {
     summarize->add_option("dirs", dirs, "output directories of run")->required()->check(CLI::ExistingDirectory);
     summarize->add_option("--out", out,
                           "write OUT/summary.csv, OUT/missions.csv (merged) and OUT/spec.yaml (default, one DIR: DIR)");
+    summarize->footer("With one DIR and no --out: recomputes DIR/summary.csv. Shards must hold the same study.");
     std::string plot_dir, plot_out;
     auto* plot = app.add_subcommand("plot", "draw the paper's figures of the study in DIR (gnuplot, PNG)");
     plot->add_option("dir", plot_dir, "output directory of run or summarize")

@@ -265,7 +265,7 @@ class WorkerPool {
     if (!w.busy) return;
     const auto id = missionAt(*w.busy, cells_.size());
     w.busy.reset();
-    if (stats_.interrupted) return;  // its mission runs again on resume
+    if (stats_.interrupted || g_stop) return;  // Ctrl-C reached it first: its mission runs again on resume
     ++stats_.failed;
     std::fprintf(stderr, "\nescort-experiment: worker %d died (%s %d) in mission (cell %zu, repeat %d)\n", w.pid,
                  WIFSIGNALED(status) ? "signal" : "exit", WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status),
