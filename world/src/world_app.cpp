@@ -6,21 +6,29 @@
 #include <cstdio>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
+#include <stdexcept>
 #include <thread>
 
+#include "escort/app/cli.hpp"
 #include "escort/app/map_png.hpp"
+#include "escort/app/outcome.hpp"
 #include "escort/app/report.hpp"
 #include "escort/core/error.hpp"
 #include "escort/core/mission.hpp"
 #include "escort/core/render.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/convert.hpp"
+#include "escort/wire/timing.hpp"
 
 namespace escort::world {
 
 namespace fdds = eprosima::fastdds::dds;
 using SteadyClock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
+
+// wire::timing::kConvoyGrace in whole seconds, for the log.
+constexpr long long kConvoyGraceS =
+    std::chrono::duration_cast<std::chrono::seconds>(wire::timing::kConvoyGrace).count();
 
 void PoseInbox::expect(std::uint64_t tick) {
   std::lock_guard lock(mutex_);
@@ -53,9 +61,10 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
   bool wake_up = false;
   {
     std::lock_guard lock(mutex_);
+    ReturnCode_t rc;
     if (reader == team_reader_) {
       msg::TeamPoses m;
-      while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      while ((rc = reader->take_next_sample(&m, &info)) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
         for (auto& pose : m.poses()) {
           Sample s;
@@ -66,23 +75,26 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
         }
         if (m.tick() == tick_) wake_up = true;
       }
+      faults_.checkTake(rc, "take on escort/team");
     } else if (reader == report_reader_) {
       msg::Report m;
-      while (reader->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      while ((rc = reader->take_next_sample(&m, &info)) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
         Sample s;
         s.source = Source::REPORT;
         s.cells = std::move(m.cell_index());
         inbox_.push_back(std::move(s));
       }
+      faults_.checkTake(rc, "take on escort/report");
     } else {
       Sample s;
-      while (reader->take_next_sample(&s.pose, &info) == ReturnCode_t::RETCODE_OK) {
+      while ((rc = reader->take_next_sample(&s.pose, &info)) == ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;
         s.publication = info.publication_handle;
         if (s.pose.tick() == msg::HELLO_TICK) wake_up = true;
         inbox_.push_back(s);
       }
+      faults_.checkTake(rc, "take on escort/pose");
     }
     if (wake_up) woken_ = true;
   }
@@ -120,8 +132,9 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   }
   team_r_ = p.reader(p.topic<msg::TeamPosesPubSubType>(wire::topic::kTeam));
   watch_.setReaders(team_r_, report_r_);
-  team_r_->set_listener(&watch_, fdds::StatusMask::data_available());
-  if (report_r_) report_r_->set_listener(&watch_, fdds::StatusMask::data_available());
+  wire::check(team_r_->set_listener(&watch_, fdds::StatusMask::data_available()), "set_listener on escort/team");
+  if (report_r_)
+    wire::check(report_r_->set_listener(&watch_, fdds::StatusMask::data_available()), "set_listener on escort/report");
   pose_r_ = p.reader(p.topic<msg::RobotPosePubSubType>(wire::topic::kPose), &watch_,
                      fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
 }
@@ -156,11 +169,13 @@ void WorldApp::drainPlan() {
   if (!plan_r_) return;
   msg::Plan plan;
   fdds::SampleInfo info;
-  while (plan_r_->take_next_sample(&plan, &info) == ReturnCode_t::RETCODE_OK)
+  ReturnCode_t rc;
+  while ((rc = plan_r_->take_next_sample(&plan, &info)) == ReturnCode_t::RETCODE_OK)
     if (info.valid_data) {
       plan_.clear();
       for (const auto& w : plan.path()) plan_.push_back({w.x(), w.y()});
     }
+  faults_.checkTake(rc, "take on escort/plan");
 }
 
 void WorldApp::dropDead() {
@@ -168,7 +183,9 @@ void WorldApp::dropDead() {
     if (id == kConvoyId) {  // the mission hangs on the convoy: give it a grace period to show life
       if (!convoy_suspect_) {
         convoy_suspect_ = SteadyClock::now();
-        if (!opt_.quiet) std::fprintf(stderr, "escort-world: the convoy's liveliness was lost; waiting 5 s for it\n");
+        if (!opt_.quiet)
+          std::fprintf(stderr, "escort-world: the convoy's liveliness was lost; waiting %lld s for it\n",
+                       kConvoyGraceS);
       }
       continue;
     }
@@ -191,9 +208,8 @@ void WorldApp::publishClock(std::uint64_t tick, bool finished) {
   c.lockstep(!opt_.rate_hz.has_value());
   c.finished(finished);
   const auto t0 = SteadyClock::now();
-  if (!clock_w_->write(&c)) throw Error("DDS: write on escort/clock failed");
-  // A write is ~0.1 ms, but Fast DDS 2.9's shared-memory transport can block one for seconds right
-  // after a peer was killed or stopped (see the lockstep comment in run()): say so.
+  if (!clock_w_->write(&c)) throw std::runtime_error("DDS: write on escort/clock failed");
+  // Fast DDS 2.9 can block a write for seconds right after a peer was killed or stopped: say so.
   if (const auto took = SteadyClock::now() - t0; took > 50ms)
     std::fprintf(stderr, "escort-world: writing the clock of tick %llu took %.0f ms\n",
                  static_cast<unsigned long long>(tick), std::chrono::duration<double, std::milli>(took).count());
@@ -203,7 +219,7 @@ void WorldApp::publishClock(std::uint64_t tick, bool finished) {
     msg::Intruders in;
     in.tick(tick);
     in.intruders(c.intruders());
-    intruders_w_->write(&in);
+    faults_.check(intruders_w_->write(&in), "write on escort/intruders");
   }
 }
 
@@ -220,7 +236,7 @@ void WorldApp::publishStatus(std::uint64_t tick, msg::MissionPhase phase, const 
   s.convoy_contacts(static_cast<std::uint32_t>(m.convoy_contacts));
   s.scout_contacts(static_cast<std::uint32_t>(m.scout_contacts));
   s.report_json(report);
-  status_w_->write(&s);
+  faults_.check(status_w_->write(&s), "write on escort/status");
 }
 
 bool WorldApp::waitForTeam() {
@@ -261,10 +277,7 @@ bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) 
   while (!wire::stopRequested()) {
     drainPoses(tick, &got, &team_came);
     dropDead();
-    if (convoy_suspect_ && SteadyClock::now() - *convoy_suspect_ > std::chrono::seconds(5)) {
-      std::fprintf(stderr, "escort-world: the convoy is gone\n");
-      return false;
-    }
+    if (convoyGone()) return false;
     if (SteadyClock::now() >= period_end) return true;
     std::this_thread::sleep_for(1ms);
   }
@@ -320,25 +333,26 @@ void WorldApp::finishMission() {
     pic.params = params_;
     app::savePicturePng(renderMission(pic), opt_.picture_file, 1);
   }
-  if (!opt_.stats_file.empty() && !rtt_us_.empty()) {
-    auto v = rtt_us_;
-    std::sort(v.begin(), v.end());
-    // The mean and the slow ticks too: on the default mission 6-12 % of the ticks take over 1 ms
-    // (the convoy's big repairs, bursts of discovery traffic) and weigh 15-30 % of the time.
-    double sum = 0, slow_sum = 0;
-    std::size_t slow = 0;
-    for (double x : v) {
-      sum += x;
-      if (x > 1000) ++slow, slow_sum += x;
-    }
-    std::ofstream(opt_.stats_file) << "{\"ticks\": " << v.size() << ", \"mission_s\": " << mission_s_
-                                   << ", \"tick_rtt_p50_us\": " << v[v.size() / 2]
-                                   << ", \"tick_rtt_p99_us\": " << v[std::min(v.size() - 1, v.size() * 99 / 100)]
-                                   << ", \"tick_rtt_mean_us\": " << sum / static_cast<double>(v.size())
-                                   << ", \"ticks_over_1ms\": " << slow << ", \"ticks_over_1ms_s\": " << slow_sum * 1e-6
-                                   << "}\n";
-  }
+  if (!opt_.stats_file.empty() && !rtt_us_.empty()) writeStats();
   publishStatus(static_cast<std::uint64_t>(world_.metrics().ticks), msg::FINISHED, report);
+}
+
+void WorldApp::writeStats() const {
+  auto v = rtt_us_;
+  std::sort(v.begin(), v.end());
+  // The mean and the ticks over 1 ms too: those few weigh a large share of the mission's time.
+  double sum = 0, slow_sum = 0;
+  std::size_t slow = 0;
+  for (double x : v) {
+    sum += x;
+    if (x > 1000) ++slow, slow_sum += x;
+  }
+  std::ofstream(opt_.stats_file) << "{\"ticks\": " << v.size() << ", \"mission_s\": " << mission_s_
+                                 << ", \"tick_rtt_p50_us\": " << v[v.size() / 2]
+                                 << ", \"tick_rtt_p99_us\": " << v[std::min(v.size() - 1, v.size() * 99 / 100)]
+                                 << ", \"tick_rtt_mean_us\": " << sum / static_cast<double>(v.size())
+                                 << ", \"ticks_over_1ms\": " << slow << ", \"ticks_over_1ms_s\": " << slow_sum * 1e-6
+                                 << "}\n";
 }
 
 bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got) {
@@ -374,71 +388,78 @@ bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got)
   return true;
 }
 
+bool WorldApp::convoyGone() {
+  if (!convoy_suspect_ || SteadyClock::now() - *convoy_suspect_ <= wire::timing::kConvoyGrace) return false;
+  std::fprintf(stderr, "escort-world: the convoy is gone\n");
+  return true;
+}
+
+void WorldApp::runFreeRunning() {
+  for (; !wire::stopRequested(); ++k_) {
+    tick_start_ = SteadyClock::now();
+    publishClock(k_, false);
+    std::map<int, RobotState> got;
+    if (!collectPoses(k_, got)) {
+      if (!wire::stopRequested()) world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));  // the convoy died
+      return;
+    }
+    if (!finishTick(k_, got)) return;
+  }
+}
+
+void WorldApp::runLockstep() {
+  // Ticks here, not in the receive thread: one stuck writing into a just-killed peer would hear nothing.
+  startTick();
+  while (!wire::stopRequested()) {
+    watch_.wait(0.02);
+    std::map<int, RobotState> got;
+    if (teamOf(k_, got)) {
+      if (!finishTick(k_, got)) return;
+      ++k_;
+      startTick();
+      continue;
+    }
+    if (convoyGone()) {
+      world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));
+      return;
+    }
+  }
+}
+
+void WorldApp::publishLastClock(std::uint64_t tick) {
+  publishClock(tick, true);
+  faults_.check(clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)),
+                "waiting for the robots to acknowledge the last clock");
+}
+
 int WorldApp::run() {
   auto tiles = wire::toTiles(world_.map());
   for (auto& t : tiles)
-    if (!terrain_w_->write(&t)) throw Error("DDS: write on escort/terrain failed");
+    if (!terrain_w_->write(&t)) throw std::runtime_error("DDS: write on escort/terrain failed");
   if (!opt_.quiet)
     std::fprintf(stderr, "escort-world: domain %d, map %d x %d published as %zu tiles, %s\n", opt_.domain,
                  world_.map().width(), world_.map().height(), tiles.size(), opt_.rate_hz ? "free-running" : "lockstep");
-  if (!waitForTeam()) return wire::stopRequested() ? 0 : 1;
+  if (!waitForTeam()) return wire::stopRequested() ? app::kExitOk : app::kExitFailure;
   current_ = joining_;
   joining_.clear();
   const auto mission_start = SteadyClock::now();
-  if (opt_.rate_hz) {
-    for (; !wire::stopRequested(); ++k_) {
-      tick_start_ = SteadyClock::now();
-      publishClock(k_, false);
-      std::map<int, RobotState> got;
-      if (!collectPoses(k_, got)) {
-        if (!wire::stopRequested()) world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));  // the convoy died
-        break;
-      }
-      if (!finishTick(k_, got)) break;
-    }
-  } else {
-    // Lockstep: this thread is woken once a tick, when the team poses came (or a hello, or a death).
-    // Not in the receive thread that brought them, although that saved a hand-off a tick (-3..-15 %
-    // a tick, 3 pairs): Fast DDS 2.9 can block a write into a peer that was just SIGKILLed or
-    // SIGSTOPped for seconds (a clock write took 3.3 s right after a kill in test_lockstep_stall_
-    // rejoin), and a receive thread stuck in a write hears nothing, so the world took the convoy
-    // for dead (1 run in 16). Here the main thread waits and the world keeps listening.
-    startTick();
-    while (!wire::stopRequested()) {
-      watch_.wait(0.02);
-      std::map<int, RobotState> got;
-      if (teamOf(k_, got)) {
-        if (!finishTick(k_, got)) break;
-        ++k_;
-        startTick();
-        continue;
-      }
-      if (convoy_suspect_ && SteadyClock::now() - *convoy_suspect_ > std::chrono::seconds(5)) {
-        std::fprintf(stderr, "escort-world: the convoy is gone\n");
-        world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));
-        break;
-      }
-    }
-  }
-  const std::uint64_t k = k_;
+  if (opt_.rate_hz)
+    runFreeRunning();
+  else
+    runLockstep();
   if (wire::stopRequested() && world_.metrics().outcome == Outcome::RUNNING) {
-    std::fprintf(stderr, "escort-world: stopped at tick %llu\n", static_cast<unsigned long long>(k));
-    publishClock(k + 1, true);  // tell the robots, and let the sample reach them before leaving
-    clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
-    return 0;
+    std::fprintf(stderr, "escort-world: stopped at tick %llu\n", static_cast<unsigned long long>(k_));
+    publishLastClock(k_ + 1);  // tell the robots, and let the sample reach them before leaving
+    return app::kExitOk;
   }
   mission_s_ = std::chrono::duration<double>(SteadyClock::now() - mission_start).count();
   finishMission();
-  publishClock(k + 1, true);
-  clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
-  status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  publishLastClock(k_ + 1);
+  faults_.check(status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)),
+                "waiting for the monitors to acknowledge the last status");
   const auto& m = world_.metrics();
-  std::printf(
-      "outcome %s after %ld ticks: path %.1f cells, %ld street deviations, convoy exposure %ld (%ld contacts), "
-      "scout exposure %ld (%ld contacts)\n",
-      toString(m.outcome), m.ticks, m.convoy_path_length, m.street_deviations, m.convoy_exposure, m.convoy_contacts,
-      m.scout_exposure, m.scout_contacts);
-  return 0;
+  std::printf("%s\n", app::outcomeLine(m).c_str());
+  return app::exitCodeOf(m.outcome);
 }
 
 }  // namespace escort::world

@@ -17,6 +17,7 @@
 #include "escort/msg/escort.h"
 #include "escort/wire/dds.hpp"
 #include "escort/wire/watch.hpp"
+#include "fault_log.hpp"
 
 namespace escort::world {
 
@@ -30,8 +31,7 @@ struct WorldOptions {
   std::string picture_file;
   std::string stats_file;  ///< tick round-trip statistics (JSON), for the benchmarks
   /// Publish escort/status every this many ticks (and on every phase change); 0: ten times a
-  /// second. Each status sample costs the world a write and every monitor a wake-up (every 10
-  /// lockstep ticks was ~200 samples a second for a progress line); 1 is for tick-exact monitors
+  /// second, since each sample costs a write and wakes every monitor; 1 is for tick-exact monitors
   /// (the launcher's --kill ID@TICK).
   int status_every = 0;
   bool quiet = false;
@@ -40,11 +40,12 @@ struct WorldOptions {
 /// @brief The world's listener on escort/team (the convoy's relay of the team's poses of every tick),
 /// escort/pose (hellos, liveliness) and, for the picture, escort/report (what the scouts sensed):
 /// takes the samples in Fast DDS's receive thread and wakes the main thread once per tick, when the
-/// team poses of the expected tick came (or a hello, or a death), instead of once per sample: each
-/// wake-up of a waiting thread costs two system calls and two context switches. Also the world's
-/// PeerWatch.
+/// team poses of the expected tick came (or a hello, or a death), not once per sample: a wake-up
+/// costs system calls and context switches. Also the world's PeerWatch.
 class PoseInbox : public wire::PeerWatch {
  public:
+  /// @brief A listener that reports failed takes to @p faults.
+  explicit PoseInbox(FaultLog& faults) : faults_(faults) {}
   enum class Source { POSE, TEAM, REPORT };
   struct Sample {
     Source source = Source::POSE;
@@ -74,6 +75,7 @@ class PoseInbox : public wire::PeerWatch {
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
 
  private:
+  FaultLog& faults_;
   std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<Sample> inbox_;
@@ -86,10 +88,18 @@ class WorldApp {
  public:
   WorldApp(const Config& config, TerrainMap map, WorldOptions options);
   ~WorldApp();
-  /// @brief Runs the mission to its end (or a stop signal). Returns the process exit code.
+  /// @brief Runs the mission to its end (or a stop signal). Returns the process exit code:
+  /// kExitOk when the convoy reached the goal or the world was stopped, kExitFailure otherwise.
   int run();
 
  private:
+  /// @brief Free-running ticks until the mission ends or a stop is requested.
+  void runFreeRunning();
+  /// @brief Lockstep ticks until the mission ends or a stop is requested.
+  void runLockstep();
+  /// @brief True (and logged) once the convoy's liveliness has been lost for longer than
+  /// wire::timing::kConvoyGrace.
+  bool convoyGone();
   bool waitForTeam();
   bool collectPoses(std::uint64_t tick, std::map<int, RobotState>& got);
   /// @brief Lockstep: takes what came; true when the team poses of @p tick were among it (then
@@ -106,6 +116,9 @@ class WorldApp {
   void publishStatus(std::uint64_t tick, msg::MissionPhase phase, const std::string& report = "");
   void dropDead();
   void finishMission();
+  void writeStats() const;
+  /// @brief Publishes the last clock (finished) and waits, a bounded time, until the robots have it.
+  void publishLastClock(std::uint64_t tick);
 
   std::uint64_t k_ = 0;  // the current tick
   std::chrono::steady_clock::time_point tick_start_;
@@ -114,7 +127,8 @@ class WorldApp {
   MissionParams params_;
   WorldOptions opt_;
   World world_;
-  PoseInbox watch_;
+  FaultLog faults_;
+  PoseInbox watch_{faults_};
   std::unique_ptr<wire::Participant> participant_;
   eprosima::fastdds::dds::DataWriter *clock_w_ = nullptr, *terrain_w_ = nullptr, *intruders_w_ = nullptr,
                                      *status_w_ = nullptr;

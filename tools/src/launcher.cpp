@@ -1,0 +1,375 @@
+#include "launcher.hpp"
+
+#include <fcntl.h>
+#include <sched.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "escort/app/cli.hpp"
+#include "escort/app/outcome.hpp"
+#include "escort/core/error.hpp"
+#include "escort/msg/escortPubSubTypes.h"
+
+extern char** environ;
+
+namespace escort::tools {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using SteadyClock = std::chrono::steady_clock;
+
+namespace {
+
+pid_t spawn(const std::vector<std::string>& argv, const fs::path& log) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw Error("cannot start " + argv[0] + ": " + std::strerror(rc));
+  return pid;
+}
+
+long rssKb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return 0;
+}
+
+std::string tail(const fs::path& p, int lines) {
+  std::ifstream in(p);
+  std::vector<std::string> all;
+  for (std::string l; std::getline(in, l);) all.push_back(l);
+  std::string out;
+  for (std::size_t i = all.size() > static_cast<std::size_t>(lines) ? all.size() - lines : 0; i < all.size(); ++i)
+    out += "    | " + all[i] + "\n";
+  return out;
+}
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exited with code " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + strsignal(WTERMSIG(status));
+  return "ended";
+}
+
+bool exitedWith(int status, int code) { return WIFEXITED(status) && WEXITSTATUS(status) == code; }
+
+/// True when @p c has ended (and is reaped: its status recorded).
+bool reaped(Child& c) {
+  int status = 0;
+  if (waitpid(c.pid, &status, WNOHANG) != c.pid) return false;
+  c.running = false;
+  c.status = status;
+  return true;
+}
+
+// The /dev/shm files that live processes map or hold open.
+std::set<std::string> shmInUse() {
+  std::set<std::string> in_use;
+  std::error_code ec;
+  for (const auto& proc : fs::directory_iterator("/proc", ec)) {
+    const auto pid = proc.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream maps(proc.path() / "maps");
+    for (std::string line; std::getline(maps, line);) {
+      const auto at = line.find("/dev/shm/");
+      if (at != std::string::npos) in_use.insert(line.substr(at + 9));
+    }
+    std::error_code ec2;
+    for (const auto& fd : fs::directory_iterator(proc.path() / "fd", ec2)) {
+      std::error_code ec3;
+      const auto target = fs::read_symlink(fd.path(), ec3).string();
+      if (target.rfind("/dev/shm/", 0) == 0) in_use.insert(target.substr(9));
+    }
+  }
+  return in_use;
+}
+
+}  // namespace
+
+// A SIGKILLed process leaves the data-sharing pools behind too, and `fastdds shm clean` does not
+// remove them.
+std::set<std::string> shmEntries() {
+  std::set<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/dev/shm", ec)) {
+    const auto name = e.path().filename().string();
+    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0 ||
+        name.rfind("fast_datasharing_", 0) == 0)
+      out.insert(name);
+  }
+  return out;
+}
+
+// A SIGKILLed participant cannot remove its own files, and `fastdds shm clean` only knows some kinds.
+int removeStaleShm(const std::set<std::string>& before) {
+  std::set<std::string> candidates;
+  for (const auto& n : shmEntries())
+    if (!before.count(n)) candidates.insert(n);
+  if (candidates.empty()) return 0;
+  const auto in_use = shmInUse();
+  int removed = 0;
+  for (const auto& n : candidates) {
+    if (in_use.count(n)) continue;
+    std::error_code e;
+    if (fs::remove(fs::path("/dev/shm") / n, e)) ++removed;
+  }
+  return removed;
+}
+
+Launcher::Launcher(LaunchOptions options)
+    : opt_(std::move(options)), bin_(fs::canonical("/proc/self/exe").parent_path()) {}
+
+Launcher::~Launcher() {
+  for (auto& c : children_)
+    if (c.running) {
+      ::kill(c.pid, SIGKILL);
+      waitpid(c.pid, nullptr, WNOHANG);
+    }
+}
+
+int Launcher::run() {
+  prepareFiles();
+  setScheduling();
+  wire::installStopSignals();
+  shm_before_ = shmEntries();
+  startAll();
+  openMonitor();
+  supervise();
+  // The world has ended (or we were stopped): the robots follow its last clock; then make sure.
+  stopAll(0, wire::stopRequested() ? 0ms : 8000ms);
+  stopAll(SIGTERM, 5000ms);
+  stopAll(SIGKILL, 2000ms);
+  cleanShm();
+  writeRss();
+  return result();
+}
+
+void Launcher::prepareFiles() {
+  fs::create_directories(opt_.logs);
+  fs::remove(opt_.report_file);
+}
+
+void Launcher::setScheduling() const {
+  // SCHED_BATCH (any user may choose it; children inherit it): no wakeup preemption at each of a
+  // lockstep tick's hand-offs between processes. posix_spawnattr cannot set it (glibc: OTHER, FIFO, RR).
+  const std::string sched = opt_.sched.empty() ? (opt_.rate ? "other" : "batch") : opt_.sched;
+  if (sched != "batch") return;
+  sched_param sp{};
+  if (sched_setscheduler(0, SCHED_BATCH, &sp) != 0 && !opt_.quiet)
+    std::fprintf(stderr, "escort-launch: cannot switch to SCHED_BATCH (%s); going on\n", std::strerror(errno));
+}
+
+std::vector<std::string> Launcher::commonArgs() const {
+  std::vector<std::string> common = {"--domain", std::to_string(opt_.domain)};
+  if (!opt_.config_file.empty()) common.insert(common.end(), {"--config", opt_.config_file});
+  for (const auto& s : opt_.sets) common.insert(common.end(), {"--set", s});
+  common.insert(common.end(), {"--set", "mission.scouts=" + std::to_string(opt_.scouts)});
+  if (opt_.seed) common.insert(common.end(), {"--set", "mission.seed=" + std::to_string(*opt_.seed)});
+  return common;
+}
+
+std::vector<std::string> Launcher::worldArgs() const {
+  std::vector<std::string> args = {"--report", opt_.report_file, "--scouts", std::to_string(opt_.scouts)};
+  if (opt_.rate) args.insert(args.end(), {"--rate", std::to_string(*opt_.rate)});
+  if (!opt_.picture_file.empty()) args.insert(args.end(), {"--picture", opt_.picture_file});
+  if (!opt_.stats_file.empty()) args.insert(args.end(), {"--stats", opt_.stats_file});
+  if (!opt_.map_file.empty()) args.insert(args.end(), {"--map", opt_.map_file});
+  // Status ten times a second is too coarse for kills at a given tick.
+  if (!opt_.kill_at.empty()) args.insert(args.end(), {"--status-every", "1"});
+  return args;
+}
+
+void Launcher::start(Role role, int id, std::vector<std::string> args) {
+  const char* program = role == Role::WORLD ? "escort-world" : role == Role::CONVOY ? "escort-convoy" : "escort-scout";
+  const std::string name = role == Role::SCOUT ? std::string(program) + "-" + std::to_string(id) : program;
+  args.insert(args.begin(), (bin_ / program).string());
+  const auto common = commonArgs();
+  args.insert(args.end(), common.begin(), common.end());
+  Child c{role, id, name, -1, opt_.logs / (name + ".log")};
+  c.pid = spawn(args, c.log);
+  if (!opt_.quiet) std::printf("started %-16s pid %d\n", name.c_str(), c.pid);
+  children_.push_back(c);
+}
+
+void Launcher::startAll() {
+  start(Role::WORLD, 0, worldArgs());
+  start(Role::CONVOY, 0, {});
+  for (int id = 1; id <= opt_.scouts; ++id) start(Role::SCOUT, id, {"--id", std::to_string(id)});
+  if (!opt_.quiet) std::printf("domain %d, logs in %s\n", opt_.domain, opt_.logs.c_str());
+  std::fflush(stdout);
+}
+
+const Child* Launcher::find(Role role, int id) const {
+  for (const auto& c : children_)
+    if (c.role == role && c.id == id) return &c;
+  return nullptr;
+}
+
+Child* Launcher::find(Role role, int id) {
+  return const_cast<Child*>(static_cast<const Launcher*>(this)->find(role, id));
+}
+
+void Launcher::openMonitor() {
+  // Quiet and without kills the launcher joins no domain: one participant fewer for all to discover.
+  if (opt_.quiet && opt_.kill_at.empty()) return;
+  monitor_ = std::make_unique<wire::Participant>(opt_.domain, "escort-launch");
+  status_r_ = monitor_->reader(monitor_->topic<msg::StatusPubSubType>(wire::topic::kStatus));
+}
+
+void Launcher::supervise() {
+  last_print_ = SteadyClock::now() - 10s;
+  last_rss_ = last_reap_ = SteadyClock::now();
+  const Child* world = find(Role::WORLD);
+  while (world->running && !wire::stopRequested()) {
+    if (!status_r_)
+      std::this_thread::sleep_for(50ms);
+    else
+      status_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+    readStatus();
+    killDue();
+    sampleRss();
+    if (SteadyClock::now() - last_reap_ < 50ms) continue;  // reap 20 times a second
+    last_reap_ = SteadyClock::now();
+    reapEnded();
+  }
+}
+
+void Launcher::readStatus() {
+  if (!status_r_) return;
+  msg::Status st;
+  eprosima::fastdds::dds::SampleInfo info;
+  ReturnCode_t rc;
+  while ((rc = status_r_->take_next_sample(&st, &info)) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    tick_ = static_cast<long>(st.tick());
+    if (opt_.quiet || SteadyClock::now() - last_print_ <= 1s) continue;
+    std::printf("tick %5ld  to goal %7.1f cells  convoy contacts %3u  scout contacts %4u\n", tick_,
+                st.distance_to_goal(), st.convoy_contacts(), st.scout_contacts());
+    std::fflush(stdout);
+    last_print_ = SteadyClock::now();
+  }
+  if (rc != ReturnCode_t::RETCODE_NO_DATA && !take_failed_) {  // status lost: kills may come late
+    take_failed_ = true;
+    std::fprintf(stderr, "escort-launch: error: take on escort/status failed (return code %u; logged once)\n", rc());
+  }
+}
+
+void Launcher::killDue() {
+  for (auto it = opt_.kill_at.begin(); it != opt_.kill_at.end();) {
+    if (tick_ < it->second) {
+      ++it;
+      continue;
+    }
+    Child* c = find(Role::SCOUT, it->first);
+    if (c && c->running) {
+      ::kill(c->pid, SIGKILL);
+      c->killed_by_us = true;
+      std::printf("killed %s (pid %d) at tick %ld\n", c->name.c_str(), c->pid, tick_);
+      std::fflush(stdout);
+    }
+    it = opt_.kill_at.erase(it);
+  }
+}
+
+void Launcher::sampleRss() {
+  if (SteadyClock::now() - last_rss_ <= 500ms) return;
+  for (auto& c : children_)
+    if (c.running) c.peak_rss_kb = std::max(c.peak_rss_kb, rssKb(c.pid));
+  last_rss_ = SteadyClock::now();
+}
+
+bool Launcher::missionFailed(const Child& c) const {
+  return c.role == Role::WORLD && exitedWith(c.status, app::kExitFailure) && fs::exists(opt_.report_file);
+}
+
+void Launcher::reapEnded() {
+  for (auto& c : children_) {
+    if (!c.running || !reaped(c)) continue;
+    if (exitedWith(c.status, 0) || c.killed_by_us || missionFailed(c)) continue;
+    failed_ = true;
+    std::printf("%s (pid %d) %s:\n%s", c.name.c_str(), c.pid, describe(c.status).c_str(), tail(c.log, 8).c_str());
+    std::fflush(stdout);
+  }
+}
+
+void Launcher::stopAll(int sig, std::chrono::milliseconds grace) {
+  for (auto& c : children_)
+    if (c.running) {
+      if (sig != 0 && !wire::stopRequested())  // a process that outlives its mission is a defect: say so
+        std::fprintf(stderr, "escort-launch: %s (pid %d) has not exited; sending %s (its log: %s)\n", c.name.c_str(),
+                     c.pid, sig == SIGTERM ? "SIGTERM" : "SIGKILL", c.log.c_str());
+      ::kill(c.pid, sig);
+    }
+  const auto until = SteadyClock::now() + grace;
+  while (SteadyClock::now() < until) {
+    bool any = false;
+    for (auto& c : children_)
+      if (c.running && !reaped(c)) any = true;
+    if (!any) return;
+    std::this_thread::sleep_for(20ms);
+  }
+}
+
+void Launcher::cleanShm() {
+  // SIGKILL leaves Fast DDS shared-memory segments behind: remove the ones nobody holds.
+  const fs::path fastdds = "/usr/bin/fastdds";
+  if (fs::exists(fastdds)) {
+    const pid_t p = spawn({fastdds.string(), "shm", "clean"}, opt_.logs / "shm-clean.log");
+    int s = 0;
+    waitpid(p, &s, 0);
+  }
+  monitor_.reset();  // our own participant goes too, then what nobody holds is stale
+  const int removed = removeStaleShm(shm_before_);
+  if (!opt_.quiet && removed) std::printf("removed %d stale shared-memory files\n", removed);
+}
+
+void Launcher::writeRss() const {
+  if (opt_.rss_file.empty()) return;
+  nlohmann::ordered_json j;
+  for (const auto& c : children_) j[c.name] = c.peak_rss_kb / 1024.0;
+  std::ofstream(opt_.rss_file) << j.dump(2) << "\n";
+}
+
+int Launcher::result() const {
+  if (wire::stopRequested()) {
+    std::printf("stopped; logs in %s\n", opt_.logs.c_str());
+    return app::kExitFailure;
+  }
+  const Child& world = *find(Role::WORLD);
+  const int world_code = WIFEXITED(world.status) ? WEXITSTATUS(world.status) : app::kExitFailure;
+  if ((world_code != app::kExitOk && !missionFailed(world)) || !fs::exists(opt_.report_file)) {
+    std::printf("escort-world %s; no report. Logs in %s\n", describe(world.status).c_str(), opt_.logs.c_str());
+    return world_code == app::kExitOk ? app::kExitFailure : world_code;
+  }
+  std::ostringstream text;
+  text << std::ifstream(opt_.report_file).rdbuf();
+  const auto summary = app::reportSummary(text.str());
+  std::printf("%s\n", app::outcomeLine(summary).c_str());
+  std::printf("report: %s\n", opt_.report_file.c_str());
+  if (!opt_.picture_file.empty()) std::printf("picture: %s\n", opt_.picture_file.c_str());
+  const int code = std::max(world_code, app::exitCodeOf(summary.outcome));
+  return failed_ ? std::max(code, static_cast<int>(app::kExitFailure)) : code;
+}
+
+}  // namespace escort::tools
