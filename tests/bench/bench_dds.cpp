@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,19 +47,27 @@ nlohmann::json readJson(const fs::path& p) {
   return in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
 }
 
-}  // namespace
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
 
-int main(int argc, char** argv) {
+struct Options {
   int domain = 90, runs = 3;
-  bool big = true;
+  bool big = true;  ///< also the 32-scout mission
+};
+
+// The command line; an exit code when the program should stop (--help, a bad argument).
+std::optional<int> parseArgs(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--domain" && i + 1 < argc)
-      domain = std::stoi(argv[++i]);
+      o.domain = std::stoi(argv[++i]);
     else if (a == "--runs" && i + 1 < argc)
-      runs = std::max(1, std::stoi(argv[++i]));
+      o.runs = std::max(1, std::stoi(argv[++i]));
     else if (a == "--no-32")
-      big = false;
+      o.big = false;
     else if (a == "--help" || a == "-h") {
       std::cout << "escort-bench-dds [--domain D] [--runs N] [--no-32]: DDS lockstep vs one process on the default\n"
                    "mission (N DDS runs, default 3, each between two one-process runs; the ratio of the medians),\n"
@@ -69,6 +78,105 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  return std::nullopt;
+}
+
+// What the interleaved runs measured.
+struct Samples {
+  std::vector<double> sim_runs, dds_runs, dds_walls, rtt50, rtt99, rtt_mean, slow_share;
+  nlohmann::json sim_report;
+  int rc = 0;
+  bool identical = true;
+  double scout_rss = 0;
+};
+
+void runSim(Samples& s) {
+  std::fprintf(stderr, "escort-bench-dds: the default mission in one process ...\n");
+  // Ticks only, like the DDS run's mission_s (tick 0 to the end): the map and the brains are built
+  // before the clock starts in both (building them is 24 ms here, 90 ms on a cold first run).
+  escort::MissionRunner sim(escort::Config{});
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run();
+  s.sim_runs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  s.sim_report = nlohmann::json::parse(escort::app::reportJson(sim));
+}
+
+// DDS run @p r (of @p runs): escort-launch with 8 scouts, its figures added to @p s.
+void runDds(const fs::path& bin, const fs::path& work, int domain, int r, int runs, Samples& s) {
+  std::fprintf(stderr, "escort-bench-dds: the same mission over DDS (escort-launch, 8 scouts), run %d of %d ...\n",
+               r + 1, runs);
+  const auto t1 = std::chrono::steady_clock::now();
+  const int rc1 = run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain), "--report",
+                       (work / "dds.json").string(), "--stats", (work / "stats.json").string(), "--rss",
+                       (work / "rss.json").string(), "--logs", (work / ("logs8-" + std::to_string(r))).string()},
+                      work / "launch8.log");
+  s.dds_walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+  if (rc1 != 0) s.rc = rc1;
+  const auto stats = readJson(work / "stats.json");
+  const auto rss = readJson(work / "rss.json");
+  const auto dds_report = readJson(work / "dds.json");
+  if (stats.is_object()) {
+    s.dds_runs.push_back(stats["mission_s"].get<double>());
+    s.rtt50.push_back(stats["tick_rtt_p50_us"].get<double>());
+    s.rtt99.push_back(stats["tick_rtt_p99_us"].get<double>());
+    s.rtt_mean.push_back(stats["tick_rtt_mean_us"].get<double>());
+    s.slow_share.push_back(stats["ticks_over_1ms_s"].get<double>() / stats["mission_s"].get<double>());
+  }
+  if (rss.is_object())
+    for (const auto& [name, mb] : rss.items())
+      if (name.rfind("escort-scout", 0) == 0) s.scout_rss = std::max(s.scout_rss, mb.get<double>());
+  runSim(s);
+  s.identical = s.identical && dds_report == s.sim_report;
+  fs::remove(work / "stats.json");
+  fs::remove(work / "dds.json");
+}
+
+struct Big {
+  bool completed = false;
+  double wall_s = 0;
+};
+
+// Whether 32 scouts complete the default mission over DDS.
+Big run32(const fs::path& bin, const fs::path& work, int domain) {
+  std::fprintf(stderr, "escort-bench-dds: 32 scouts over DDS ...\n");
+  const auto t2 = std::chrono::steady_clock::now();
+  const int rc32 = run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain), "--scouts", "32",
+                        "--report", (work / "dds32.json").string(), "--logs", (work / "logs32").string()},
+                       work / "launch32.log");
+  Big b;
+  b.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+  const auto r32 = readJson(work / "dds32.json");
+  b.completed = rc32 == 0 && r32.is_object() && r32["outcome"] == "goal_reached";
+  return b;
+}
+
+nlohmann::ordered_json summary(const Samples& s, const Big& b) {
+  const double sim_s = median(s.sim_runs), mission_s = median(s.dds_runs), dds_wall_s = median(s.dds_walls);
+  nlohmann::ordered_json j;
+  j["launch_exit_code"] = s.rc;
+  j["identical_report"] = s.identical;
+  j["sim_s"] = sim_s;
+  j["sim_runs_s"] = s.sim_runs;
+  j["dds_mission_s"] = mission_s;
+  j["dds_runs_s"] = s.dds_runs;
+  j["dds_wall_s"] = dds_wall_s;
+  j["dds_over_sim_ratio"] = sim_s > 0 ? mission_s / sim_s : 0.0;
+  j["dds_wall_over_sim_ratio"] = sim_s > 0 ? dds_wall_s / sim_s : 0.0;
+  j["tick_rtt_p50_us"] = median(s.rtt50);
+  j["tick_rtt_p99_us"] = median(s.rtt99);
+  j["tick_rtt_mean_us"] = median(s.rtt_mean);
+  j["slow_ticks_time_share"] = median(s.slow_share);  // ticks over 1 ms: their share of the mission
+  j["scout_rss_mb"] = s.scout_rss;
+  j["scouts32_completed"] = b.completed;
+  j["scouts32_wall_s"] = b.wall_s;
+  return j;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (auto code = parseArgs(argc, argv, o)) return *code;
   const fs::path bin = fs::canonical("/proc/self/exe").parent_path();
   const fs::path work = fs::temp_directory_path() / ("escort-bench-dds-" + std::to_string(getpid()));
   fs::create_directories(work);
@@ -76,88 +184,13 @@ int main(int argc, char** argv) {
   // This shared machine's speed drifts within seconds (single one-process runs vary 0.19-0.44 s), so
   // the DDS mission runs `runs` times, each between two one-process runs, and the ratio is of the
   // medians.
-  std::vector<double> sim_runs, dds_runs, dds_walls, rtt50, rtt99, rtt_mean, slow_share;
-  nlohmann::json sim_report;
-  auto runSim = [&] {
-    std::fprintf(stderr, "escort-bench-dds: the default mission in one process ...\n");
-    // Ticks only, like the DDS run's mission_s (tick 0 to the end): the map and the brains are built
-    // before the clock starts in both (building them is 24 ms here, 90 ms on a cold first run).
-    escort::MissionRunner sim(escort::Config{});
-    const auto t0 = std::chrono::steady_clock::now();
-    sim.run();
-    sim_runs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    sim_report = nlohmann::json::parse(escort::app::reportJson(sim));
-  };
-  auto median = [](std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
-  };
-  int rc = 0;
-  bool identical = true;
-  double scout_rss = 0;
-  runSim();
-  for (int r = 0; r < runs; ++r) {
-    std::fprintf(stderr, "escort-bench-dds: the same mission over DDS (escort-launch, 8 scouts), run %d of %d ...\n",
-                 r + 1, runs);
-    const auto t1 = std::chrono::steady_clock::now();
-    const int rc1 = run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain), "--report",
-                         (work / "dds.json").string(), "--stats", (work / "stats.json").string(), "--rss",
-                         (work / "rss.json").string(), "--logs", (work / ("logs8-" + std::to_string(r))).string()},
-                        work / "launch8.log");
-    dds_walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
-    if (rc1 != 0) rc = rc1;
-    const auto stats = readJson(work / "stats.json");
-    const auto rss = readJson(work / "rss.json");
-    const auto dds_report = readJson(work / "dds.json");
-    if (stats.is_object()) {
-      dds_runs.push_back(stats["mission_s"].get<double>());
-      rtt50.push_back(stats["tick_rtt_p50_us"].get<double>());
-      rtt99.push_back(stats["tick_rtt_p99_us"].get<double>());
-      rtt_mean.push_back(stats["tick_rtt_mean_us"].get<double>());
-      slow_share.push_back(stats["ticks_over_1ms_s"].get<double>() / stats["mission_s"].get<double>());
-    }
-    if (rss.is_object())
-      for (const auto& [name, mb] : rss.items())
-        if (name.rfind("escort-scout", 0) == 0) scout_rss = std::max(scout_rss, mb.get<double>());
-    runSim();
-    identical = identical && dds_report == sim_report;
-    fs::remove(work / "stats.json");
-    fs::remove(work / "dds.json");
-  }
-  const double sim_s = median(sim_runs), mission_s = median(dds_runs), dds_wall_s = median(dds_walls);
+  Samples s;
+  runSim(s);
+  for (int r = 0; r < o.runs; ++r) runDds(bin, work, o.domain, r, o.runs, s);
+  const Big b = o.big ? run32(bin, work, o.domain + 1) : Big{};
 
-  bool completed32 = false;
-  double wall32 = 0;
-  if (big) {
-    std::fprintf(stderr, "escort-bench-dds: 32 scouts over DDS ...\n");
-    const auto t2 = std::chrono::steady_clock::now();
-    const int rc32 = run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain + 1), "--scouts",
-                          "32", "--report", (work / "dds32.json").string(), "--logs", (work / "logs32").string()},
-                         work / "launch32.log");
-    wall32 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
-    const auto r32 = readJson(work / "dds32.json");
-    completed32 = rc32 == 0 && r32.is_object() && r32["outcome"] == "goal_reached";
-  }
-
-  nlohmann::ordered_json j;
-  j["launch_exit_code"] = rc;
-  j["identical_report"] = identical;
-  j["sim_s"] = sim_s;
-  j["sim_runs_s"] = sim_runs;
-  j["dds_mission_s"] = mission_s;
-  j["dds_runs_s"] = dds_runs;
-  j["dds_wall_s"] = dds_wall_s;
-  j["dds_over_sim_ratio"] = sim_s > 0 ? mission_s / sim_s : 0.0;
-  j["dds_wall_over_sim_ratio"] = sim_s > 0 ? dds_wall_s / sim_s : 0.0;
-  j["tick_rtt_p50_us"] = median(rtt50);
-  j["tick_rtt_p99_us"] = median(rtt99);
-  j["tick_rtt_mean_us"] = median(rtt_mean);
-  j["slow_ticks_time_share"] = median(slow_share);  // ticks over 1 ms: their share of the mission
-  j["scout_rss_mb"] = scout_rss;
-  j["scouts32_completed"] = completed32;
-  j["scouts32_wall_s"] = wall32;
-  const bool ok = rc == 0 && identical && (!big || completed32);
+  const auto j = summary(s, b);
+  const bool ok = s.rc == 0 && s.identical && (!o.big || b.completed);
   if (ok)
     fs::remove_all(work);
   else

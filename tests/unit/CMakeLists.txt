@@ -17,7 +17,8 @@ escort_add_unit_test(test_app app/test_config.cpp app/test_map_png.cpp app/test_
 target_link_libraries(test_app PRIVATE escort::app escort::opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 # The wire runtime's own pieces (no participant needed).
-set(wire_tests wire/test_participant_id.cpp wire/test_qos_profiles.cpp)
+set(wire_tests wire/test_convert.cpp wire/test_participant_id.cpp wire/test_qos_profiles.cpp wire/test_teardown.cpp
+    wire/test_timing.cpp)
 if(ESCORT_TID_CACHE)
   list(APPEND wire_tests wire/test_tid_cache.cpp)
 endif()

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "escort/app/cli.hpp"
 #include "escort/core/error.hpp"
@@ -15,7 +14,6 @@
 #include "escort/wire/dds.hpp"
 
 namespace {
-using namespace std::chrono_literals;
 
 // The newest params sample on the domain, waiting up to `secs` for a transient-local one.
 std::optional<escort::msg::Params> current(eprosima::fastdds::dds::DataReader* r, double secs) {
@@ -25,7 +23,7 @@ std::optional<escort::msg::Params> current(eprosima::fastdds::dds::DataReader* r
   eprosima::fastdds::dds::SampleInfo info;
   while (std::chrono::steady_clock::now() < until) {
     r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
-    while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
+    while (escort::wire::takeNext(r, &m, info))
       if (info.valid_data && (!out || m.revision() > out->revision())) out = m;
     if (out) break;
   }
@@ -91,16 +89,13 @@ int main(int argc, char** argv) {
     auto* writer = p.writer(topic);
     // Wait (bounded) for a reader besides our own (which matches at once): the convoy's, so that the
     // sample reaches it before this process, and with it the transient-local copy, goes.
-    bool convoy = false;
-    for (int i = 0; i < 100 && !convoy; ++i) {
-      eprosima::fastdds::dds::PublicationMatchedStatus st;
-      writer->get_publication_matched_status(st);
-      convoy = st.current_count >= 2;
-      if (!convoy) std::this_thread::sleep_for(50ms);
-    }
-    if (!convoy) std::fprintf(stderr, "escort-ctl: warning: no convoy matched on this domain; publishing anyway\n");
+    if (escort::wire::waitMatched(writer, 2, 5.0) < 2)
+      std::fprintf(stderr, "escort-ctl: warning: no convoy matched on this domain; publishing anyway\n");
     if (!writer->write(&m)) throw escort::Error("DDS: write on escort/params failed");
-    writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+    // A reader that has not acknowledged it when this process goes may never get it: a failure.
+    escort::wire::check(
+        writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)),
+        "waiting for the readers of escort/params to acknowledge revision " + std::to_string(m.revision()));
     std::printf("published weights revision %llu: distance %g, gradient %g, distance_transform %g, traversability %g\n",
                 static_cast<unsigned long long>(m.revision()), w.distance, w.gradient, w.distance_transform,
                 w.traversability);

@@ -41,7 +41,7 @@ std::size_t readTopic(escort::wire::Participant& p, const std::string& name, std
   while (!escort::wire::stopRequested() && (count == 0 || seen < count) &&
          (timeout_s <= 0 || SteadyClock::now() < deadline)) {
     if (!reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 200'000'000))) continue;
-    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+    while (escort::wire::takeNext(reader, &sample, info)) {
       if (!info.valid_data) continue;
       on_sample(escort::tools::toJson(sample));
       if (++seen == count) break;
@@ -131,6 +131,138 @@ class DiscoveryLog : public fdds::DomainParticipantListener {
   std::map<std::string, int> writers_, readers_;
 };
 
+// The command line: one struct of options per subcommand.
+struct ListOptions {
+  double seconds = 2.0;
+};
+struct EchoOptions {
+  std::string topic;
+  std::size_t count = 0;
+  double timeout = 0;
+};
+struct HzOptions {
+  std::string topic;
+  double window = 5.0;
+};
+struct WaitOptions {
+  long tick = 0;
+  double timeout = 60;
+};
+struct PubOptions {
+  std::string topic;
+  int id = 1, count = 1;
+  double x = 0, y = 0, interval = 0.1;
+};
+struct Options {
+  std::optional<int> domain;
+  ListOptions list;
+  EchoOptions echo;
+  HzOptions hz;
+  WaitOptions wait;
+  PubOptions pub;
+};
+struct Subcommands {
+  CLI::App *list, *echo, *hz, *wait, *pub;
+};
+
+Subcommands addOptions(CLI::App& app, Options& o) {
+  app.require_subcommand(1);
+  app.add_option("--domain", o.domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
+  Subcommands sub{};
+  sub.list = app.add_subcommand("list", "list the participants and topics seen on the domain");
+  sub.list->add_option("--seconds", o.list.seconds, "how long to listen")->capture_default_str();
+
+  sub.echo = app.add_subcommand("echo", "print every sample of a topic as one JSON line");
+  sub.echo->add_option("topic", o.echo.topic, "topic to read")->required();
+  sub.echo->add_option("-n,--count", o.echo.count, "stop after this many samples (0: never)")->capture_default_str();
+  sub.echo->add_option("--timeout", o.echo.timeout,
+                       "give up after this many seconds; exit 1 if nothing came (0: never)");
+
+  sub.hz = app.add_subcommand("hz", "measure the sample rate of a topic");
+  sub.hz->add_option("topic", o.hz.topic, "topic to read")->required();
+  sub.hz->add_option("--seconds", o.hz.window, "measuring window")->capture_default_str();
+
+  sub.wait = app.add_subcommand("wait", "wait until the mission reaches a tick (escort/status); exit 1 on timeout");
+  sub.wait->add_option("tick", o.wait.tick, "the tick to wait for")->required();
+  sub.wait->add_option("--timeout", o.wait.timeout, "give up after this many seconds")->capture_default_str();
+
+  sub.pub = app.add_subcommand("pub", "publish samples (pose only for now)");
+  sub.pub->add_option("topic", o.pub.topic, "pose")->required()->check(CLI::IsMember({"pose", "escort/pose"}));
+  sub.pub->add_option("--id", o.pub.id, "robot id (0 convoy, 1.. scouts)")->capture_default_str();
+  sub.pub->add_option("--x", o.pub.x, "x, cells");
+  sub.pub->add_option("--y", o.pub.y, "y, cells");
+  sub.pub->add_option("-n,--count", o.pub.count, "samples to send")->capture_default_str();
+  sub.pub->add_option("--interval", o.pub.interval, "seconds between samples")->capture_default_str();
+  return sub;
+}
+
+int runList(int domain, const ListOptions& o) {
+  DiscoveryLog log;
+  escort::wire::Participant p(domain, "escort-spy", &log);
+  const auto until = SteadyClock::now() + std::chrono::duration<double>(o.seconds);
+  while (SteadyClock::now() < until && !escort::wire::stopRequested()) std::this_thread::sleep_for(50ms);
+  std::cout << log.json().dump(2) << "\n";
+  return 0;
+}
+
+int runEcho(int domain, const EchoOptions& o) {
+  escort::wire::Participant p(domain, "escort-spy");
+  const auto n =
+      readers().at(topicKey(o.topic))(p, o.count, o.timeout, [](const auto& j) { std::cout << j.dump() << std::endl; });
+  return (o.timeout > 0 && n == 0) ? 1 : 0;
+}
+
+int runWait(int domain, const WaitOptions& o) {
+  escort::wire::Participant p(domain, "escort-spy");
+  auto* r = p.reader(p.topic<escort::msg::StatusPubSubType>(escort::wire::topic::kStatus));
+  const auto until = SteadyClock::now() + std::chrono::duration<double>(o.timeout);
+  escort::msg::Status st;
+  fdds::SampleInfo info;
+  while (SteadyClock::now() < until && !escort::wire::stopRequested()) {
+    r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+    while (escort::wire::takeNext(r, &st, info))
+      if (info.valid_data && (static_cast<long>(st.tick()) >= o.tick || st.phase() == escort::msg::FINISHED)) {
+        std::printf("tick %llu\n", static_cast<unsigned long long>(st.tick()));
+        return static_cast<long>(st.tick()) >= o.tick ? 0 : 1;
+      }
+  }
+  std::fprintf(stderr, "escort-spy: tick %ld not reached in %.0f s\n", o.tick, o.timeout);
+  return 1;
+}
+
+int runHz(int domain, const HzOptions& o) {
+  escort::wire::Participant p(domain, "escort-spy");
+  std::vector<SteadyClock::time_point> stamps;
+  readers().at(topicKey(o.topic))(p, 0, o.window, [&](const auto&) { stamps.push_back(SteadyClock::now()); });
+  nlohmann::ordered_json j{{"topic", o.topic}, {"samples", stamps.size()}, {"window_s", o.window}};
+  j["rate_hz"] = stamps.size() > 1
+                     ? (stamps.size() - 1) / std::chrono::duration<double>(stamps.back() - stamps.front()).count()
+                     : 0.0;
+  std::cout << j.dump() << "\n";
+  return 0;
+}
+
+int runPub(int domain, const PubOptions& o) {
+  escort::wire::Participant p(domain, "escort-spy");
+  auto* writer = p.writer(p.topic<escort::msg::RobotPosePubSubType>(escort::wire::topic::kPose));
+  escort::wire::waitMatched(writer, 1, 5.0);  // bounded: so that the first sample is not lost to discovery
+  for (int i = 0; i < o.count && !escort::wire::stopRequested(); ++i) {
+    escort::msg::RobotPose pose;
+    pose.robot_id(o.id);
+    pose.role(o.id == 0 ? escort::msg::CONVOY : escort::msg::SCOUT);
+    pose.tick(static_cast<unsigned long long>(i));
+    pose.x(o.x);
+    pose.y(o.y);
+    pose.behaviour(escort::msg::NONE);
+    if (!writer->write(&pose)) throw escort::Error("DDS: write on escort/pose failed");
+    std::this_thread::sleep_for(std::chrono::duration<double>(o.interval));
+  }
+  // Reliable delivery must finish before the participant goes: a reader that misses a sample is a failure.
+  escort::wire::check(writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)),
+                      "waiting for the readers of escort/pose to acknowledge every sample");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,112 +270,16 @@ int main(int argc, char** argv) {
     CLI::App app{
         "escort-spy: watch and poke escort's DDS topics.\nTopics: clock terrain intruders pose report team "
         "plan params status (the escort/ prefix is optional)."};
-    app.require_subcommand(1);
-    std::optional<int> domain;
-    app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
-
-    auto* list = app.add_subcommand("list", "list the participants and topics seen on the domain");
-    double list_s = 2.0;
-    list->add_option("--seconds", list_s, "how long to listen")->capture_default_str();
-
-    auto* echo = app.add_subcommand("echo", "print every sample of a topic as one JSON line");
-    std::string topic;
-    std::size_t count = 0;
-    double timeout = 0;
-    echo->add_option("topic", topic, "topic to read")->required();
-    echo->add_option("-n,--count", count, "stop after this many samples (0: never)")->capture_default_str();
-    echo->add_option("--timeout", timeout, "give up after this many seconds; exit 1 if nothing came (0: never)");
-
-    auto* hz = app.add_subcommand("hz", "measure the sample rate of a topic");
-    double window = 5.0;
-    hz->add_option("topic", topic, "topic to read")->required();
-    hz->add_option("--seconds", window, "measuring window")->capture_default_str();
-
-    auto* wait = app.add_subcommand("wait", "wait until the mission reaches a tick (escort/status); exit 1 on timeout");
-    long wait_tick = 0;
-    double wait_timeout = 60;
-    wait->add_option("tick", wait_tick, "the tick to wait for")->required();
-    wait->add_option("--timeout", wait_timeout, "give up after this many seconds")->capture_default_str();
-
-    auto* pub = app.add_subcommand("pub", "publish samples (pose only for now)");
-    std::string what;
-    int id = 1, pub_count = 1;
-    double x = 0, y = 0, interval = 0.1;
-    pub->add_option("topic", what, "pose")->required()->check(CLI::IsMember({"pose", "escort/pose"}));
-    pub->add_option("--id", id, "robot id (0 convoy, 1.. scouts)")->capture_default_str();
-    pub->add_option("--x", x, "x, cells");
-    pub->add_option("--y", y, "y, cells");
-    pub->add_option("-n,--count", pub_count, "samples to send")->capture_default_str();
-    pub->add_option("--interval", interval, "seconds between samples")->capture_default_str();
-
+    Options o;
+    const auto sub = addOptions(app, o);
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
     escort::wire::installStopSignals();
-    const int d = escort::wire::resolveDomain(domain);
-
-    if (*list) {
-      DiscoveryLog log;
-      escort::wire::Participant p(d, "escort-spy", &log);
-      const auto until = SteadyClock::now() + std::chrono::duration<double>(list_s);
-      while (SteadyClock::now() < until && !escort::wire::stopRequested()) std::this_thread::sleep_for(50ms);
-      std::cout << log.json().dump(2) << "\n";
-      return 0;
-    }
-    escort::wire::Participant p(d, "escort-spy");
-    if (*echo) {
-      const auto n =
-          readers().at(topicKey(topic))(p, count, timeout, [](const auto& j) { std::cout << j.dump() << std::endl; });
-      return (timeout > 0 && n == 0) ? 1 : 0;
-    }
-    if (*wait) {
-      auto* r = p.reader(p.topic<escort::msg::StatusPubSubType>(escort::wire::topic::kStatus));
-      const auto until = SteadyClock::now() + std::chrono::duration<double>(wait_timeout);
-      escort::msg::Status st;
-      fdds::SampleInfo info;
-      while (SteadyClock::now() < until && !escort::wire::stopRequested()) {
-        r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
-        while (r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK)
-          if (info.valid_data && (static_cast<long>(st.tick()) >= wait_tick || st.phase() == escort::msg::FINISHED)) {
-            std::printf("tick %llu\n", static_cast<unsigned long long>(st.tick()));
-            return static_cast<long>(st.tick()) >= wait_tick ? 0 : 1;
-          }
-      }
-      std::fprintf(stderr, "escort-spy: tick %ld not reached in %.0f s\n", wait_tick, wait_timeout);
-      return 1;
-    }
-    if (*hz) {
-      std::vector<SteadyClock::time_point> stamps;
-      readers().at(topicKey(topic))(p, 0, window, [&](const auto&) { stamps.push_back(SteadyClock::now()); });
-      nlohmann::ordered_json j{{"topic", topic}, {"samples", stamps.size()}, {"window_s", window}};
-      j["rate_hz"] = stamps.size() > 1
-                         ? (stamps.size() - 1) / std::chrono::duration<double>(stamps.back() - stamps.front()).count()
-                         : 0.0;
-      std::cout << j.dump() << "\n";
-      return 0;
-    }
-    if (*pub) {
-      auto* writer = p.writer(p.topic<escort::msg::RobotPosePubSubType>(escort::wire::topic::kPose));
-      // Wait (bounded) for a reader so that the first sample is not lost to discovery.
-      for (int i = 0; i < 100; ++i) {
-        fdds::PublicationMatchedStatus st;
-        writer->get_publication_matched_status(st);
-        if (st.current_count > 0 || escort::wire::stopRequested()) break;
-        std::this_thread::sleep_for(50ms);
-      }
-      for (int i = 0; i < pub_count && !escort::wire::stopRequested(); ++i) {
-        escort::msg::RobotPose pose;
-        pose.robot_id(id);
-        pose.role(id == 0 ? escort::msg::CONVOY : escort::msg::SCOUT);
-        pose.tick(static_cast<unsigned long long>(i));
-        pose.x(x);
-        pose.y(y);
-        pose.behaviour(escort::msg::NONE);
-        if (!writer->write(&pose)) throw escort::Error("DDS: write on escort/pose failed");
-        std::this_thread::sleep_for(std::chrono::duration<double>(interval));
-      }
-      // Let reliable delivery finish before the participant goes.
-      writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
-      return 0;
-    }
+    const int d = escort::wire::resolveDomain(o.domain);
+    if (*sub.list) return runList(d, o.list);
+    if (*sub.echo) return runEcho(d, o.echo);
+    if (*sub.wait) return runWait(d, o.wait);
+    if (*sub.hz) return runHz(d, o.hz);
+    if (*sub.pub) return runPub(d, o.pub);
     return 0;
   });
 }

@@ -16,7 +16,9 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
+#include <iterator>
 #include <mutex>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -54,9 +56,42 @@ std::string qosFile() {
   return dataDir() + "/escort_qos.xml";
 }
 
+const char* returnCodeName(ReturnCode_t rc) {
+  static constexpr const char* kNames[] = {"OK",
+                                           "ERROR",
+                                           "UNSUPPORTED",
+                                           "BAD_PARAMETER",
+                                           "PRECONDITION_NOT_MET",
+                                           "OUT_OF_RESOURCES",
+                                           "NOT_ENABLED",
+                                           "IMMUTABLE_POLICY",
+                                           "INCONSISTENT_POLICY",
+                                           "ALREADY_DELETED",
+                                           "TIMEOUT",
+                                           "NO_DATA",
+                                           "ILLEGAL_OPERATION",
+                                           "NOT_ALLOWED_BY_SECURITY"};
+  const auto v = static_cast<std::size_t>(rc());
+  return v < std::size(kNames) ? kNames[v] : "unknown";
+}
+
+namespace {
+std::string failure(ReturnCode_t rc, const std::string& what) {
+  return "DDS: " + what + " failed (return code " + std::to_string(rc()) + ", " + returnCodeName(rc) + ")";
+}
+}  // namespace
+
 void check(ReturnCode_t rc, const std::string& what) {
-  if (rc != ReturnCode_t::RETCODE_OK)
-    throw Error("DDS: " + what + " failed (return code " + std::to_string(rc()) + ")");
+  if (rc != ReturnCode_t::RETCODE_OK) throw Error(failure(rc, what));
+}
+
+bool okOrWarn(ReturnCode_t rc, const std::string& what) {
+  if (rc == ReturnCode_t::RETCODE_OK) return true;
+  static std::mutex mutex;
+  static std::set<std::string> warned;
+  std::lock_guard lock(mutex);
+  if (warned.insert(what).second) std::fprintf(stderr, "escort: %s\n", failure(rc, what).c_str());
+  return false;
 }
 
 namespace {
@@ -107,15 +142,26 @@ int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters
   return -1;  // all taken: Fast DDS's own choice
 }
 
+bool takeNext(DataReader* reader, void* sample, SampleInfo& info) {
+  const ReturnCode_t rc = reader->take_next_sample(sample, &info);
+  if (rc == ReturnCode_t::RETCODE_NO_DATA) return false;
+  check(rc, "taking a sample on " + reader->get_topicdescription()->get_name());
+  return true;
+}
+
 int matchedReaders(DataWriter* writer) {
-  eprosima::fastdds::dds::PublicationMatchedStatus status;
-  writer->get_publication_matched_status(status);
+  PublicationMatchedStatus status;
+  if (!okOrWarn(writer->get_publication_matched_status(status),
+                "reading the matched readers of the writer on " + writer->get_topic()->get_name()))
+    return 0;
   return status.current_count;
 }
 
 int matchedWriters(DataReader* reader) {
   SubscriptionMatchedStatus status;
-  reader->get_subscription_matched_status(status);
+  if (!okOrWarn(reader->get_subscription_matched_status(status),
+                "reading the matched writers of the reader on " + reader->get_topicdescription()->get_name()))
+    return 0;
   return status.current_count;
 }
 
@@ -185,6 +231,27 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
   if (!publisher_ || !subscriber_) throw Error("DDS: cannot create publisher/subscriber for '" + name + "'");
 }
 
+void teardownWithWatchdog(const std::function<void()>& teardown, std::chrono::milliseconds limit,
+                          const std::string& what) {
+  std::mutex m;
+  std::condition_variable cv;
+  bool done = false;
+  std::thread watchdog([&] {
+    std::unique_lock lock(m);
+    if (cv.wait_for(lock, limit, [&] { return done; })) return;
+    std::fprintf(stderr, "escort: %s did not finish in %lld ms (a Fast DDS 2.9 race in writer deletion); exiting\n",
+                 what.c_str(), static_cast<long long>(limit.count()));
+    std::_Exit(kExitTeardownHung);
+  });
+  teardown();
+  {
+    std::lock_guard lock(m);
+    done = true;
+  }
+  cv.notify_one();
+  watchdog.join();
+}
+
 Participant::~Participant() {
   if (!participant_) return;
   // Fast DDS 2.9 race, caught here with gdb about once in ten missions: a reliable writer deleted
@@ -193,28 +260,20 @@ Participant::~Participant() {
   // RTPSWriter::deinit then waits for: the process never exits. The heartbeat runs only while a
   // sample is unacknowledged, so first let every writer be acknowledged (or its readers leave:
   // the lease is 1 s); and a watchdog ends the process should the teardown hang all the same.
+  const std::string name = participant_->get_qos().name().to_string();
   std::vector<DataWriter*> writers;
-  publisher_->get_datawriters(writers);
-  for (auto* w : writers) w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
-  std::mutex m;
-  std::condition_variable cv;
-  bool done = false;
-  std::thread watchdog([&] {
-    std::unique_lock lock(m);
-    if (cv.wait_for(lock, std::chrono::seconds(5), [&] { return done; })) return;
-    std::fprintf(stderr,
-                 "escort: Fast DDS did not finish deleting the participant in 5 s (a Fast DDS 2.9 race in "
-                 "writer deletion); exiting without it\n");
-    std::_Exit(0);
-  });
-  participant_->delete_contained_entities();
-  DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  {
-    std::lock_guard lock(m);
-    done = true;
-  }
-  cv.notify_one();
-  watchdog.join();
+  if (!publisher_->get_datawriters(writers))
+    std::fprintf(stderr, "escort: DDS: listing the writers of '%s' before teardown failed\n", name.c_str());
+  for (auto* w : writers)  // a timeout here: some reader may miss the last samples
+    okOrWarn(w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0)),
+             "waiting for every reader on " + w->get_topic()->get_name() + " to acknowledge before teardown");
+  teardownWithWatchdog(
+      [&] {
+        okOrWarn(participant_->delete_contained_entities(), "deleting the entities of participant '" + name + "'");
+        okOrWarn(DomainParticipantFactory::get_instance()->delete_participant(participant_),
+                 "deleting participant '" + name + "'");
+      },
+      kTeardownLimit, "deleting participant '" + name + "'");
 }
 
 Topic* Participant::makeTopic(const std::string& name, TypeSupport& type) {

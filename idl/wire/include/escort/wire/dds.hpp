@@ -5,11 +5,13 @@
 /// deleted with delete_contained_entities()). Linked by world/, robots/ and tools/ only.
 #include <fastdds/rtps/common/PortParameters.h>
 
+#include <chrono>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
@@ -44,14 +46,39 @@ int resolveDomain(std::optional<int> cli);
 /// @brief Path of the QoS profile file: $ESCORT_QOS_FILE, else dataDir()/escort_qos.xml.
 std::string qosFile();
 
+/// @brief The name of a Fast DDS return code, e.g. "TIMEOUT".
+const char* returnCodeName(eprosima::fastrtps::types::ReturnCode_t rc);
+
 /// @brief Throws escort::Error naming @p what when @p rc is not RETCODE_OK.
 void check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
+
+/// @brief For calls whose failure must not stop the process (teardown, status queries): true when
+/// @p rc is RETCODE_OK; otherwise prints "escort: DDS: <what> failed (...)" on stderr, the first
+/// time only for each @p what (a call made every tick must not flood the log), and returns false.
+bool okOrWarn(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
+
+/// @brief How long a participant's teardown may take before the watchdog ends the process.
+inline constexpr std::chrono::milliseconds kTeardownLimit{5000};
+/// @brief The exit code of a process whose teardown the watchdog cut: escort::app::kExitFailure
+/// (escort_wire does not link escort_app), as a process that could not clean up did not succeed.
+inline constexpr int kExitTeardownHung = 1;
+
+/// @brief Runs @p teardown; should it not return within @p limit, prints so on stderr, naming
+/// @p what, and ends the process at once with kExitTeardownHung (see ~Participant: a Fast DDS 2.9
+/// race can hang a writer's deletion for ever).
+void teardownWithWatchdog(const std::function<void()>& teardown, std::chrono::milliseconds limit,
+                          const std::string& what);
 
 /// @brief A participant id for a new participant on @p domain of this host: the first, from an id
 /// drawn from @p seed, whose unicast ports (by @p port's formula) no socket holds and no Fast DDS
 /// shared-memory port file names; -1 when every id is taken. Never the id of a participant killed
 /// on this host while its shared-memory files remain (Fast DDS would reuse it, see dds.cpp).
 int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters& port, int seed);
+
+/// @brief Takes the next sample of @p reader into @p sample (of the reader's type) and @p info:
+/// true when one was taken, false when none is left. @throws escort::Error naming the topic when
+/// the take fails (a sample is lost: an error, not an empty reader).
+bool takeNext(eprosima::fastdds::dds::DataReader* reader, void* sample, eprosima::fastdds::dds::SampleInfo& info);
 
 /// @brief How many readers @p writer is matched with now.
 int matchedReaders(eprosima::fastdds::dds::DataWriter* writer);
