@@ -59,6 +59,16 @@ wait_log() {  # wait_log FILE PATTERN SECONDS [GREP-OPTION]: waits until FILE ha
 
 wait_log_re() { wait_log "$1" "$2" "$3" -E; }  # the same with an extended regex
 
+wait_for() {  # wait_for SECONDS CMD...: runs CMD every 0.1 s until it succeeds; 1 if it never did
+  local until=$((SECONDS + $1)); shift
+  until "$@"; do
+    ((SECONDS < until)) || return 1
+    sleep 0.1
+  done
+}
+
 udp_ports() {  # udp_ports PID: the UDP ports PID has bound (its participant's unicast ports among them)
   ss -Hulpn 2>/dev/null | awk -v p="pid=$1," 'index($0, p) { n = split($4, a, ":"); print a[n] }' | sort -u
 }
+
+has_participant() { [[ -n $(udp_ports "$1") ]]; }  # has_participant PID: PID's DDS participant is up

@@ -9,7 +9,8 @@ launcher=${PIDS[-1]}
 # Lockstep children run under SCHED_BATCH (policy 3, field 41 of /proc/PID/stat), threads included.
 wait_log "$WORK/launch.log" "started escort-scout-1 " 20 || fail "the launcher did not start scout 1"
 scout1=$(sed -n 's/^started escort-scout-1 *pid \([0-9]*\)$/\1/p' "$WORK/launch.log")
-sleep 0.5
+# Once the mission runs, scout 1 has all its DDS entities, and with them all its threads.
+"$BIN/escort-spy" wait 1 --timeout 60 >/dev/null || fail "the mission did not start"
 for task in /proc/"$scout1"/task/*; do
   policy=$(sed 's/^.*) //' "$task/stat" | awk '{print $39}')
   [[ $policy == 3 ]] || fail "scout 1 thread ${task##*/} runs under policy $policy, not SCHED_BATCH (3)"

@@ -14,9 +14,9 @@ read -r p1 p2 p3 <<<"$plan_ticks"
 "$BIN/escort-ctl" get >"$WORK/before.json" || fail "escort-ctl get found no weights"
 grep -q '"weights.traversability": 0.0' "$WORK/before.json" || fail "$(cat "$WORK/before.json")"
 "$BIN/escort-ctl" set weights.traversability=5 weights.distance_transform=2 || fail "escort-ctl set failed"
-wait_log "$WORK/convoy.log" "new weights (revision 1)" 10 || fail "the convoy did not apply the new weights"
-"$BIN/escort-ctl" get >"$WORK/after.json" || fail "escort-ctl get failed"
-grep -q '"revision": 1' "$WORK/after.json" || fail "$(cat "$WORK/after.json")"
+# The convoy echoes the weights in force (escort/params) once it has applied them.
+in_force() { "$BIN/escort-ctl" get >"$WORK/after.json" && grep -q "\"revision\": $1," "$WORK/after.json"; }
+wait_for 20 in_force 1 || fail "the convoy did not apply the new weights: $(cat "$WORK/after.json")"
 grep -q '"weights.traversability": 5.0' "$WORK/after.json" || fail "$(cat "$WORK/after.json")"
 grep -q '"weights.distance_transform": 2.0' "$WORK/after.json" || fail "$(cat "$WORK/after.json")"
 rc=0; "$BIN/escort-ctl" set weights.distance=-3 >/dev/null 2>&1 || rc=$?
