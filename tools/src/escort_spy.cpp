@@ -2,6 +2,7 @@
 //   escort-spy list                      participants and endpoints seen on the domain
 //   escort-spy echo TOPIC [--count N]    print every sample of a topic as one JSON line
 //   escort-spy hz TOPIC                  sample rate of a topic
+//   escort-spy wait TICK                 wait until the mission reaches a tick (escort/status)
 //   escort-spy pub pose --id N --x X --y Y   publish robot poses (tests, manual pokes)
 #include <fastrtps/rtps/participant/ParticipantDiscoveryInfo.h>
 #include <fastrtps/rtps/reader/ReaderDiscoveryInfo.h>

@@ -144,24 +144,26 @@ int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters
 
 bool takeNext(DataReader* reader, void* sample, SampleInfo& info) {
   const ReturnCode_t rc = reader->take_next_sample(sample, &info);
+  if (rc == ReturnCode_t::RETCODE_OK) return true;
   if (rc == ReturnCode_t::RETCODE_NO_DATA) return false;
-  check(rc, "taking a sample on " + reader->get_topicdescription()->get_name());
-  return true;
+  throw Error(failure(rc, "taking a sample on " + reader->get_topicdescription()->get_name()));
 }
 
 int matchedReaders(DataWriter* writer) {
   PublicationMatchedStatus status;
-  if (!okOrWarn(writer->get_publication_matched_status(status),
-                "reading the matched readers of the writer on " + writer->get_topic()->get_name()))
-    return 0;
+  if (const ReturnCode_t rc = writer->get_publication_matched_status(status); rc != ReturnCode_t::RETCODE_OK) {
+    okOrWarn(rc, "reading the matched readers of the writer on " + writer->get_topic()->get_name());
+    return 0;  // the message is built on failure only: the world and the convoy ask every tick
+  }
   return status.current_count;
 }
 
 int matchedWriters(DataReader* reader) {
   SubscriptionMatchedStatus status;
-  if (!okOrWarn(reader->get_subscription_matched_status(status),
-                "reading the matched writers of the reader on " + reader->get_topicdescription()->get_name()))
+  if (const ReturnCode_t rc = reader->get_subscription_matched_status(status); rc != ReturnCode_t::RETCODE_OK) {
+    okOrWarn(rc, "reading the matched writers of the reader on " + reader->get_topicdescription()->get_name());
     return 0;
+  }
   return status.current_count;
 }
 
