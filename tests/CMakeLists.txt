@@ -14,6 +14,7 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(bench)
+add_subdirectory(chaos)
 
 # Multi-host: the docker/ topology in network namespaces (needs root; skipped otherwise).
 add_test(NAME test_netns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost/test_netns.sh)

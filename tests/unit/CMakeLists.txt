@@ -24,3 +24,8 @@ endif()
 escort_add_unit_test(test_wire ${wire_tests})
 target_link_libraries(test_wire PRIVATE escort::wire)
 target_compile_definitions(test_wire PRIVATE ESCORT_QOS_FILE_FOR_TESTS="${ESCORT_CONFIG_DIR}/escort_qos.xml")
+
+# escort_wire's validators, rejection counters and safe take (issue 14); raw CDR from tests/chaos.
+escort_add_unit_test(test_validate wire/test_validate.cpp)
+target_link_libraries(test_validate PRIVATE escort::wire)
+target_include_directories(test_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/chaos)

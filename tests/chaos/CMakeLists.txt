@@ -1,0 +1,13 @@
+# tests/chaos: hostile input and failures (issue 14). escort-rogue is an outsider participant that
+# sends one named attack; test_rogue runs a mission beside each attack and compares its report.
+add_executable(escort-rogue escort_rogue.cpp)
+target_include_directories(escort-rogue PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(escort-rogue PRIVATE escort::wire escort::app)
+# Beside the mission's programs (build/bin), where the tests look for it.
+set_target_properties(escort-rogue PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Expected to fail until the processes validate what they receive (issue 14, phase 2 enables it).
+add_test(NAME test_rogue COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_rogue.sh)
+set_tests_properties(test_rogue PROPERTIES
+  ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_DOMAIN=120;ESCORT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  TIMEOUT 2400 LABELS chaos RUN_SERIAL TRUE DISABLED TRUE)
