@@ -365,7 +365,8 @@ void longPlan(Rogue& r, const char* name, long count) {
     for (std::uint32_t i = 0; i < kWaypoints; ++i) cdr << std::int32_t(i % 200) << std::int32_t(i % 900);
   });
   for (long i = 0; i < count; ++i) write(w, &raw);
-  sent(name, count, "plan of 100000 waypoints (transient local)");
+  sent(name, count, "plan of 100000 waypoints (transient local), rewritten every 50 ms");
+  r.linger(600, [&] { write(w, &raw); });  // the newest plan when the world draws its picture
 }
 
 void paramsAttack(Rogue& r, const char* name, bool max_revision) {

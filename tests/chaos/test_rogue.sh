@@ -68,7 +68,7 @@ for i in "${!ATTACKS[@]}"; do
   ((launch_rc == 124)) && problems+=("mission hung (timeout ${TIMEOUT} s)")
   ((launch_rc != 0 && launch_rc != 124)) && problems+=("escort-launch exit $launch_rc")
   crashed=$(grep -E '^escort-[a-z0-9-]+ \(pid [0-9]+\) (exited with code|killed by signal)' "$WORK/$attack.out" |
-    sed 's/ (pid [0-9]*)//; s/:$//' | sort -u | paste -sd ';' -)
+    sed 's/ (pid [0-9]*)//; s/:$//' | sort -u | paste -sd ';' -) || true
   [[ -n $crashed ]] && problems+=("$crashed")
   ((rogue_rc != 0)) && problems+=("escort-rogue exit $rogue_rc")
   if [[ ! -s $WORK/$attack.json ]]; then
