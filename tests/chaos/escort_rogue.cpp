@@ -390,15 +390,21 @@ void paramsAttack(Rogue& r, const char* name, bool max_revision) {
 void badParams(Rogue& r, const char* name, long) { paramsAttack(r, name, false); }
 void maxRevision(Rogue& r, const char* name, long) { paramsAttack(r, name, true); }
 
-void stolenPose(Rogue& r, const char* name, long) {
+// The pose of a live scout, a few times within 100 ms (a reader keeps one pose per robot: the
+// scout's own next pose may replace one before it is taken), then silence.
+void stolenPose(Rogue& r, const char* name, long count) {
   auto* w = r.writer<msg::RobotPosePubSubType>(wire::topic::kPose, 2);
-  const auto c = r.running(20);
+  auto c = r.running(20);
   const auto scouts = rosterScouts(c);
   if (scouts.empty()) throw escort::Error("no scouts in the roster");
-  auto pose = *poseOf(c, scouts.front());
-  pose.tick(c.tick());
-  write(w, &pose);  // then silence: this writer's liveliness lapses in a second
-  sent(name, 1, "pose of scout " + std::to_string(pose.robot_id()) + ", then silence");
+  const int id = scouts.front();
+  for (long i = 0; i < count; ++i, c = r.nextClock()) {
+    auto pose = *poseOf(c, id);
+    pose.tick(c.tick());
+    write(w, &pose);  // then silence: this writer's liveliness lapses in a second
+    std::this_thread::sleep_for(20ms);
+  }
+  sent(name, count, "poses of scout " + std::to_string(id) + ", then silence");
 }
 
 // A second scout with a live scout's id: it says hello where the convoy is, then keeps its pose
@@ -473,7 +479,7 @@ const std::vector<Attack>& attacks() {
       {"long_plan", "a plan of 100000 waypoints (raw CDR)", 1, false, longPlan},
       {"bad_params", "params with NaN, negative and 1e308 weights", 1, false, badParams},
       {"max_revision", "params of revision 2^64-1", 1, false, maxRevision},
-      {"stolen_pose", "a pose claiming a live scout's id, then silence", 1, false, stolenPose},
+      {"stolen_pose", "a pose claiming a live scout's id, then silence", 5, false, stolenPose},
       {"duplicate_scout_hello", "a second scout with a live scout's id", 1, false, duplicateScoutHello},
       {"fake_hellos", "hellos of scouts that never act", 3, false, fakeHellos},
   };
