@@ -37,20 +37,20 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 double since(SteadyClock::time_point t) { return std::chrono::duration<double>(SteadyClock::now() - t).count(); }
 
 // The rogue's view of the mission (from the world's own samples) and its writers. Two participants:
-// one with escort's types (Guarded: the rogue reads what it sends too), one for raw payloads, whose
+// one with escort's types (Participant registers them Guarded), one for raw payloads, whose
 // types have the same names and so cannot be registered beside them.
 class Rogue {
  public:
   Rogue(int domain, double wait_s) : wait_s_(wait_s), p_(domain, "escort-rogue") {
-    clock_r_ = p_.reader(p_.topic<wire::Guarded<msg::ClockPubSubType>>(wire::topic::kClock));
-    terrain_r_ = p_.reader(p_.topic<wire::Guarded<msg::TerrainTilePubSubType>>(wire::topic::kTerrain));
-    status_r_ = p_.reader(p_.topic<wire::Guarded<msg::StatusPubSubType>>(wire::topic::kStatus));
-    params_r_ = p_.reader(p_.topic<wire::Guarded<msg::ParamsPubSubType>>(wire::topic::kParams));
+    clock_r_ = p_.reader(p_.topic<msg::ClockPubSubType>(wire::topic::kClock));
+    terrain_r_ = p_.reader(p_.topic<msg::TerrainTilePubSubType>(wire::topic::kTerrain));
+    status_r_ = p_.reader(p_.topic<msg::StatusPubSubType>(wire::topic::kStatus));
+    params_r_ = p_.reader(p_.topic<msg::ParamsPubSubType>(wire::topic::kParams));
   }
 
   template <class PubSubType>
   fdds::DataWriter* writer(const char* topic, int readers) {
-    auto* w = p_.writer(p_.topic<wire::Guarded<PubSubType>>(topic));
+    auto* w = p_.writer(p_.topic<PubSubType>(topic));
     matched(w, readers);
     return w;
   }
@@ -66,7 +66,7 @@ class Rogue {
     return w;
   }
   fdds::DataReader* reportReader() {
-    if (!report_r_) report_r_ = p_.reader(p_.topic<wire::Guarded<msg::ReportPubSubType>>(wire::topic::kReport));
+    if (!report_r_) report_r_ = p_.reader(p_.topic<msg::ReportPubSubType>(wire::topic::kReport));
     return report_r_;
   }
 

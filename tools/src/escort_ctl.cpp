@@ -12,6 +12,7 @@
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/convert.hpp"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/take.hpp"
 
 namespace {
 
@@ -19,12 +20,11 @@ namespace {
 std::optional<escort::msg::Params> current(eprosima::fastdds::dds::DataReader* r, double secs) {
   std::optional<escort::msg::Params> out;
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(secs);
-  escort::msg::Params m;
-  eprosima::fastdds::dds::SampleInfo info;
   while (std::chrono::steady_clock::now() < until) {
     r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
-    while (escort::wire::takeNext(r, &m, info))
-      if (info.valid_data && (!out || m.revision() > out->revision())) out = m;
+    escort::wire::takeEach<escort::msg::Params>(r, [&](const escort::msg::Params& m, const auto&) {
+      if (!out || m.revision() > out->revision()) out = m;
+    });
     if (out) break;
   }
   return out;

@@ -22,6 +22,7 @@
 #include "escort/core/error.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/take.hpp"
 
 using namespace std::chrono_literals;
 namespace fdds = eprosima::fastdds::dds;
@@ -42,10 +43,12 @@ std::size_t readTopic(escort::wire::Participant& p, const std::string& name, std
   while (!escort::wire::stopRequested() && (count == 0 || seen < count) &&
          (timeout_s <= 0 || SteadyClock::now() < deadline)) {
     if (!reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 200'000'000))) continue;
-    while (escort::wire::takeNext(reader, &sample, info)) {
-      if (!info.valid_data) continue;
+    while (count == 0 || seen < count) {
+      const auto s = escort::wire::takeNext(reader, sample, info);
+      if (s == escort::wire::TakeStatus::NONE) break;
+      if (s == escort::wire::TakeStatus::UNDECODABLE) continue;  // an outsider's malformed sample
       on_sample(escort::tools::toJson(sample));
-      if (++seen == count) break;
+      ++seen;
     }
   }
   return seen;
@@ -221,8 +224,10 @@ int runWait(int domain, const WaitOptions& o) {
   fdds::SampleInfo info;
   while (SteadyClock::now() < until && !escort::wire::stopRequested()) {
     r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
-    while (escort::wire::takeNext(r, &st, info))
-      if (info.valid_data && (static_cast<long>(st.tick()) >= o.tick || st.phase() == escort::msg::FINISHED)) {
+    for (auto s = escort::wire::takeNext(r, st, info); s != escort::wire::TakeStatus::NONE;
+         s = escort::wire::takeNext(r, st, info))
+      if (s == escort::wire::TakeStatus::OK &&
+          (static_cast<long>(st.tick()) >= o.tick || st.phase() == escort::msg::FINISHED)) {
         std::printf("tick %llu\n", static_cast<unsigned long long>(st.tick()));
         return static_cast<long>(st.tick()) >= o.tick ? 0 : 1;
       }

@@ -142,13 +142,6 @@ int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters
   return -1;  // all taken: Fast DDS's own choice
 }
 
-bool takeNext(DataReader* reader, void* sample, SampleInfo& info) {
-  const ReturnCode_t rc = reader->take_next_sample(sample, &info);
-  if (rc == ReturnCode_t::RETCODE_OK) return true;
-  if (rc == ReturnCode_t::RETCODE_NO_DATA) return false;
-  throw Error(failure(rc, "taking a sample on " + reader->get_topicdescription()->get_name()));
-}
-
 int matchedReaders(DataWriter* writer) {
   PublicationMatchedStatus status;
   if (const ReturnCode_t rc = writer->get_publication_matched_status(status); rc != ReturnCode_t::RETCODE_OK) {

@@ -21,6 +21,8 @@
 #include <optional>
 #include <string>
 
+#include "escort/wire/guarded.hpp"
+
 namespace escort::wire {
 
 /// @brief Topic names (DESIGN.md); each is also the name of its QoS profile in escort_qos.xml.
@@ -75,11 +77,6 @@ void teardownWithWatchdog(const std::function<void()>& teardown, std::chrono::mi
 /// on this host while its shared-memory files remain (Fast DDS would reuse it, see dds.cpp).
 int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters& port, int seed);
 
-/// @brief Takes the next sample of @p reader into @p sample (of the reader's type) and @p info:
-/// true when one was taken, false when none is left. @throws escort::Error naming the topic when
-/// the take fails (a sample is lost: an error, not an empty reader).
-bool takeNext(eprosima::fastdds::dds::DataReader* reader, void* sample, eprosima::fastdds::dds::SampleInfo& info);
-
 /// @brief How many readers @p writer is matched with now.
 int matchedReaders(eprosima::fastdds::dds::DataWriter* writer);
 /// @brief How many writers @p reader is matched with now.
@@ -114,7 +111,7 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic(const std::string& name) {
     auto it = topics_.find(name);
     if (it != topics_.end()) return it->second;
-    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    eprosima::fastdds::dds::TypeSupport type(new Guarded<PubSubType>());  // decoding never throws
     return makeTopic(name, type);
   }
 

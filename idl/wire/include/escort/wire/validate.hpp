@@ -23,6 +23,7 @@
 
 #include "escort/core/mission_params.hpp"
 #include "escort/msg/escort.h"
+#include "escort/wire/take.hpp"
 
 namespace escort::wire {
 
@@ -186,63 +187,5 @@ class Rejections {
   Snapshot counts_;
   std::set<std::tuple<std::string, Reason, Guid>> seen_;
 };
-
-/// @brief The result of takeNext().
-enum class TakeStatus {
-  OK,           ///< @p sample holds a valid sample, @p info its SampleInfo
-  NONE,         ///< nothing (more) to take
-  UNDECODABLE,  ///< a sample could not be decoded and was dropped; @p info names its writer
-};
-
-namespace detail {
-/// @brief Per-thread: set by Guarded::deserialize when a payload could not be decoded.
-bool& undecodableFlag();
-}  // namespace detail
-
-/// @brief A generated PubSubType whose deserialize() never throws. The generated one catches only
-/// NotEnoughMemoryException: Fast CDR's BadParamException (a boolean byte other than 0 or 1) and
-/// std::bad_alloc escape it, through take_next_sample() into the caller, or, for a keyed topic whose
-/// sample carries no key hash, through Fast DDS's receive thread (std::terminate). Guarded catches
-/// every exception, clears the sample and raises detail::undecodableFlag(), and returns true, so
-/// that Fast DDS hands the sample out once with its SampleInfo (the writer) and removes it:
-/// takeNext() reports it as UNDECODABLE. (Returning false would make Fast DDS 2.9 drop it silently,
-/// and letting the exception out would leave it at the head of the history, met by every later take.)
-/// Create every reader of untrusted data on a Guarded type and take with takeNext().
-template <class PubSubType>
-class Guarded : public PubSubType {
- public:
-  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
-    try {
-      if (PubSubType::deserialize(payload, data)) return true;
-    } catch (...) {
-    }
-    *static_cast<typename PubSubType::type*>(data) = typename PubSubType::type();
-    detail::undecodableFlag() = true;
-    return true;
-  }
-};
-
-/// @brief Takes the next sample with valid data from @p reader (disposals and unregistrations are
-/// skipped). Never throws for a malformed payload: UNDECODABLE for one that a Guarded type could not
-/// decode (consumed) or whose decoding threw out of an unguarded type (then Fast DDS leaves it at the
-/// head of the history: the caller should stop draining this reader now).
-template <class T>
-TakeStatus takeNext(eprosima::fastdds::dds::DataReader* reader, T& sample, eprosima::fastdds::dds::SampleInfo& info) {
-  using eprosima::fastrtps::types::ReturnCode_t;
-  for (;;) {
-    detail::undecodableFlag() = false;
-    ReturnCode_t rc = ReturnCode_t::RETCODE_OK;
-    try {
-      rc = reader->take_next_sample(&sample, &info);
-    } catch (...) {  // an unguarded type: Fast CDR's exceptions, std::bad_alloc
-      sample = T();
-      if (reader->get_first_untaken_info(&info) != ReturnCode_t::RETCODE_OK) info = {};
-      return TakeStatus::UNDECODABLE;
-    }
-    if (rc != ReturnCode_t::RETCODE_OK) return TakeStatus::NONE;
-    if (detail::undecodableFlag()) return TakeStatus::UNDECODABLE;
-    if (info.valid_data) return TakeStatus::OK;
-  }
-}
 
 }  // namespace escort::wire
