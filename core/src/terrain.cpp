@@ -5,6 +5,8 @@
 #include <deque>
 #include <opencv2/imgproc.hpp>
 
+#include "escort/core/hash.hpp"
+
 namespace escort {
 
 std::uint8_t encodeStreet(double h) {
@@ -83,11 +85,10 @@ bool hasRoute(const Grid<std::uint8_t>& cells, Cell from, Cell to, int clearance
 }
 
 std::uint64_t digest(const Grid<std::uint8_t>& cells) {
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&](std::uint64_t b) { h = (h ^ b) * 1099511628211ULL; };
-  mix(static_cast<std::uint64_t>(cells.width()));
-  mix(static_cast<std::uint64_t>(cells.height()));
-  for (auto v : cells.values()) mix(v);
+  // The width and height are folded as whole words, the cells byte by byte.
+  std::uint64_t h = fnv1aMix(kFnv1aBasis, static_cast<std::uint64_t>(cells.width()));
+  h = fnv1aMix(h, static_cast<std::uint64_t>(cells.height()));
+  for (auto v : cells.values()) h = fnv1aMix(h, v);
   return h;
 }
 

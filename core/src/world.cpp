@@ -42,12 +42,8 @@ void World::score(long tick, const RobotState& convoy, const std::vector<RobotSt
   }
   last_convoy_ = convoy.pose;
   have_last_pose_ = true;
-  auto mix = [&](std::int64_t v) {
-    for (int b = 0; b < 8; ++b)
-      m.trajectory_digest = (m.trajectory_digest ^ ((v >> (8 * b)) & 0xFF)) * 1099511628211ULL;
-  };
-  mix(std::llround(convoy.pose.x * 1e6));
-  mix(std::llround(convoy.pose.y * 1e6));
+  m.trajectory_digest = fnv1aMixBytes(m.trajectory_digest, std::llround(convoy.pose.x * 1e6));
+  m.trajectory_digest = fnv1aMixBytes(m.trajectory_digest, std::llround(convoy.pose.y * 1e6));
 
   // Exposure and contacts.
   std::vector<RobotState> robots{convoy};

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "escort/core/hash.hpp"
 #include "escort/core/intruder.hpp"
 #include "escort/core/mission_params.hpp"
 #include "escort/core/terrain.hpp"
@@ -47,7 +48,7 @@ struct MissionMetrics {
   std::map<int, long> scout_exposure_per_scout;
   std::map<int, long> scout_contacts_per_scout;
   FormationStats formation;
-  std::uint64_t trajectory_digest = 1469598103934665603ULL;  ///< FNV-1a of the convoy's positions (1e-6)
+  std::uint64_t trajectory_digest = kFnv1aBasis;  ///< FNV-1a of the convoy's positions (1e-6)
 };
 
 /// @brief The world: terrain, intruders, clock, score.
