@@ -20,50 +20,33 @@ const char* toString(PlanStatus s) {
 }
 
 namespace {
-struct QItem {
-  Cost f;
-  Cost g;
-  std::uint32_t cell;
-  bool operator>(const QItem& o) const { return f > o.f || (f == o.f && g < o.g); }
+
+// A CostGrid as gridAStar() sees it: the whole grid, the convoy's step costs, the octile heuristic.
+struct CostGridSearch {
+  using CostType = Cost;
+  static constexpr Cost kInfinity = kInfiniteCost;
+  const CostGrid& grid;
+  std::size_t size() const { return grid.size(); }
+  std::uint32_t index(Cell c) const { return static_cast<std::uint32_t>(grid.index(c)); }
+  Cell cellOf(std::uint32_t v) const { return grid.cellOf(v); }
+  Cost edge(Cell u, int k) const { return grid.edge(u, k); }
+  Cost heuristic(Cell c, Cell goal) const { return grid.heuristic(c, goal); }
 };
+
 }  // namespace
 
 PlanResult aStar(const CostGrid& grid, Cell start, Cell goal) {
   PlanResult r;
   if (!grid.inside(start) || grid.blocked(grid.index(start))) return r.status = PlanStatus::START_BLOCKED, r;
   if (!grid.inside(goal) || grid.blocked(grid.index(goal))) return r.status = PlanStatus::GOAL_BLOCKED, r;
-  const std::size_t n = grid.size();
-  std::vector<Cost> g(n, kInfiniteCost);
-  std::vector<std::uint32_t> parent(n, UINT32_MAX);
-  std::vector<std::uint8_t> closed(n, 0);
-  std::priority_queue<QItem, std::vector<QItem>, std::greater<>> open;
-  const auto s = static_cast<std::uint32_t>(grid.index(start)), t = static_cast<std::uint32_t>(grid.index(goal));
-  g[s] = 0;
-  open.push({grid.heuristic(start, goal), 0, s});
-  while (!open.empty()) {
-    const auto [f, gu, u] = open.top();
-    open.pop();
-    if (closed[u] || gu != g[u]) continue;
-    closed[u] = 1;
-    ++r.expanded;
-    if (u == t) break;
-    const Cell cu = grid.cellOf(u);
-    for (int k = 0; k < 8; ++k) {
-      const Cost c = grid.edge(cu, k);
-      if (c >= kInfiniteCost) continue;
-      const Cell cv{cu.x + kNeighbourDx[k], cu.y + kNeighbourDy[k]};
-      const auto v = static_cast<std::uint32_t>(grid.index(cv));
-      if (closed[v] || gu + c >= g[v]) continue;
-      g[v] = gu + c;
-      parent[v] = u;
-      open.push({g[v] + grid.heuristic(cv, goal), g[v], v});
-    }
-  }
-  if (g[t] >= kInfiniteCost) return r;
+  const CostGridSearch search{grid};
+  AStarBuffers<Cost> buf;
+  const AStarOutcome found = gridAStar<AStarTies::DEEPER_FIRST>(search, start, goal, buf);
+  r.expanded = found.expanded;
+  if (!found.reached) return r;
   r.status = PlanStatus::OK;
-  r.cost = g[t];
-  for (std::uint32_t v = t; v != UINT32_MAX; v = parent[v]) r.path.push_back(grid.cellOf(v));
-  std::reverse(r.path.begin(), r.path.end());
+  r.cost = buf.g[found.nearest];
+  tracePath(search, buf, found.nearest, r.path);
   return r;
 }
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
+#include <limits>
 
 #include "escort/core/terrain.hpp"
 
@@ -25,6 +25,55 @@ bool forSwept(double ax, double ay, double bx, double by, F&& f) {
   }
   return true;
 }
+
+// A window of the scout's memory as gridAStar() sees it (paper IV.B.5): unknown cells count as
+// free, known obstacles and the outside of the window are blocked, and no step cuts a corner.
+class MemoryWindow {
+ public:
+  using CostType = float;
+  static constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+  MemoryWindow(const Grid<std::uint8_t>& memory, const Grid<std::uint8_t>& known, int x0, int y0, int x1, int y1)
+      : memory_(memory), known_(known), x0_(x0), y0_(y0), x1_(x1), y1_(y1), w_(x1 - x0 + 1) {}
+
+  bool blocked(int x, int y) const {
+    if (x < x0_ || y < y0_ || x > x1_ || y > y1_) return true;
+    return known_(x, y) && isObstacle(memory_(x, y));
+  }
+  std::size_t size() const { return static_cast<std::size_t>(w_) * (y1_ - y0_ + 1); }
+  std::uint32_t index(Cell c) const { return static_cast<std::uint32_t>((c.y - y0_) * w_ + (c.x - x0_)); }
+  Cell cellOf(std::uint32_t v) const {
+    const auto w = static_cast<std::uint32_t>(w_);
+    return {static_cast<int>(v % w) + x0_, static_cast<int>(v / w) + y0_};
+  }
+  float edge(Cell u, int k) const {
+    const int vx = u.x + kNeighbourDx[k], vy = u.y + kNeighbourDy[k];
+    if (blocked(vx, vy)) return kInfinity;
+    if (k < 4) return 1.0f;
+    return blocked(vx, u.y) || blocked(u.x, vy) ? kInfinity : 1.41421356f;
+  }
+  float heuristic(Cell c, Cell goal) const {  // octile distance
+    const float dx = std::abs(c.x - goal.x), dy = std::abs(c.y - goal.y);
+    return std::max(dx, dy) + 0.41421356f * std::min(dx, dy);
+  }
+  // A free cell of the window near @p c. Each distance is measured from the latest pick, not from
+  // c: a quirk of the original search, kept so that missions replay bit for bit.
+  Cell nearFree(Cell c) const {
+    int best = 1 << 30;
+    for (int y = y0_; y <= y1_; ++y)
+      for (int x = x0_; x <= x1_; ++x)
+        if (!blocked(x, y)) {
+          const int d = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
+          if (d < best) best = d, c = {x, y};
+        }
+    return c;
+  }
+
+ private:
+  const Grid<std::uint8_t>& memory_;
+  const Grid<std::uint8_t>& known_;
+  int x0_, y0_, x1_, y1_, w_;
+};
 
 }  // namespace
 
@@ -52,7 +101,13 @@ double formationAngle(int self_id, double cx, double cy, const std::vector<Robot
 }
 
 ScoutBrain::ScoutBrain(int id, Pose initial, const MissionParams& params, int w, int h, ScoutControllers c)
-    : id_(id), pose_(initial), p_(params), fz_(std::move(c)), sensor_(w, h), memory_(w, h, 0), known_(w, h, 0),
+    : id_(id),
+      pose_(initial),
+      p_(params),
+      fz_(std::move(c)),
+      sensor_(w, h),
+      memory_(w, h, 0),
+      known_(w, h, 0),
       known_bits_((static_cast<std::size_t>(w) * h + 63) / 64, 0) {}
 
 void ScoutBrain::sense(const ScoutInputs& in, ScoutOutputs& out) {
@@ -100,8 +155,8 @@ bool ScoutBrain::planAround(double gx, double gy) {
 }
 
 bool ScoutBrain::planInWindow(double gx, double gy, double reach, int margin) {
-  // Unknown cells count as free; known obstacles are impassable; no corner cutting. A far goal is
-  // brought to `reach` cells along the straight line; the plan is redone as the scout moves.
+  // A far goal is brought to `reach` cells along the straight line; the plan is redone as the
+  // scout moves.
   const Cell s = cellAt(pose_.x, pose_.y);
   {
     const double dx = gx - pose_.x, dy = gy - pose_.y, d = std::hypot(dx, dy);
@@ -111,181 +166,154 @@ bool ScoutBrain::planInWindow(double gx, double gy, double reach, int margin) {
   const int x0 = std::max(0, std::min(s.x, g.x) - margin), y0 = std::max(0, std::min(s.y, g.y) - margin);
   const int x1 = std::min(memory_.width() - 1, std::max(s.x, g.x) + margin);
   const int y1 = std::min(memory_.height() - 1, std::max(s.y, g.y) + margin);
-  const int W = x1 - x0 + 1, H = y1 - y0 + 1;
-  auto blocked = [&](int x, int y) {
-    if (x < x0 || y < y0 || x > x1 || y > y1) return true;
-    return known_(x, y) && isObstacle(memory_(x, y));
-  };
-  if (blocked(g.x, g.y)) {  // goal inside an obstacle: the nearest free cell of the window
-    int best = 1 << 30;
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x)
-        if (!blocked(x, y)) {
-          const int d = (x - g.x) * (x - g.x) + (y - g.y) * (y - g.y);
-          if (d < best) best = d, g = {x, y};
-        }
-  }
-  // Reused between calls: a fresh window of this size each tick would cost page faults.
-  auto& dist = ao_dist_;
-  auto& parent = ao_parent_;
-  dist.assign(static_cast<std::size_t>(W) * H, 1e30f);
-  parent.assign(static_cast<std::size_t>(W) * H, -1);
-  auto idx = [&](int x, int y) { return (y - y0) * W + (x - x0); };
-  auto h = [&](int x, int y) {
-    const float dx = std::abs(x - g.x), dy = std::abs(y - g.y);
-    return std::max(dx, dy) + 0.41421356f * std::min(dx, dy);
-  };
-  using Q = std::pair<float, int>;
-  std::priority_queue<Q, std::vector<Q>, std::greater<>> open;
-  dist[idx(s.x, s.y)] = 0;
-  open.push({h(s.x, s.y), idx(s.x, s.y)});
-  const int goal_i = idx(g.x, g.y);
-  int best = idx(s.x, s.y);  // when the goal cannot be reached: the reached cell nearest to it
-  float best_h = h(s.x, s.y);
-  bool found = false;
-  while (!open.empty()) {
-    const auto [f, u] = open.top();
-    open.pop();
-    const int ux = u % W + x0, uy = u / W + y0;
-    if (f - h(ux, uy) > dist[u] + 1e-3f) continue;
-    if (h(ux, uy) < best_h) best_h = h(ux, uy), best = u;
-    if (u == goal_i) {
-      found = true;
-      break;
-    }
-    for (int k = 0; k < 8; ++k) {
-      const int vx = ux + kNeighbourDx[k], vy = uy + kNeighbourDy[k];
-      if (blocked(vx, vy)) continue;
-      if (k >= 4 && (blocked(ux + kNeighbourDx[k], uy) || blocked(ux, uy + kNeighbourDy[k]))) continue;
-      const float nd = dist[u] + (k >= 4 ? 1.41421356f : 1.0f);
-      const int v = idx(vx, vy);
-      if (nd < dist[v]) {
-        dist[v] = nd;
-        parent[v] = u;
-        open.push({nd + h(vx, vy), v});
-      }
-    }
-  }
-  ao_path_.clear();
-  for (int v = best; v != -1; v = parent[v]) ao_path_.push_back({v % W + x0, v / W + y0});
-  std::reverse(ao_path_.begin(), ao_path_.end());
-  return found;
+  const MemoryWindow window(memory_, known_, x0, y0, x1, y1);
+  if (window.blocked(g.x, g.y)) g = window.nearFree(g);  // the goal lies inside an obstacle
+  // When the goal cannot be reached: the path to the reached cell nearest to it.
+  const AStarOutcome found = gridAStar<AStarTies::LOWER_INDEX_FIRST>(window, s, g, ao_search_);
+  tracePath(window, ao_search_, found.nearest, ao_path_);
+  return found.reached;
 }
 
 ScoutOutputs ScoutBrain::step(const ScoutInputs& in) {
   ScoutOutputs out;
   sense(in, out);
-  const double ds = p_.dSafety();
-  const double cx = in.convoy.pose.x, cy = in.convoy.pose.y;
-  const double dist_c = std::hypot(pose_.x - cx, pose_.y - cy);
+  chooseBehaviour(in.convoy.pose);
+  const Point goal = goalPosition(in);
+  out.goal_x = goal.x;
+  out.goal_y = goal.y;
+  enterOrLeaveAvoidance(goal);
+  const Point target = ao_ ? avoidanceWaypoint(goal) : goal;
+  move(control(in.convoy.pose, target));
+  out.state = {id_, pose_, behaviour()};
+  return out;
+}
 
-  // Behaviour switching with hysteresis (mc_enter > mc_leave).
+void ScoutBrain::chooseBehaviour(const Pose& convoy) {
+  // Hysteresis: MC beyond mc_enter d_safety, back to CF only within mc_leave (< mc_enter) d_safety.
+  const double ds = p_.dSafety(), dist_c = std::hypot(pose_.x - convoy.x, pose_.y - convoy.y);
   if (mode_ == Behaviour::NONE)
     mode_ = dist_c > p_.mc_enter * ds ? Behaviour::MOVE_TO_CONVOY : Behaviour::CIRCULAR_FORMATION;
   else if (mode_ == Behaviour::CIRCULAR_FORMATION && dist_c > p_.mc_enter * ds)
     mode_ = Behaviour::MOVE_TO_CONVOY;
   else if (mode_ == Behaviour::MOVE_TO_CONVOY && dist_c < p_.mc_leave * ds)
     mode_ = Behaviour::CIRCULAR_FORMATION;
+}
 
-  // The goal Rc'.
+ScoutBrain::Point ScoutBrain::goalPosition(const ScoutInputs& in) const {
+  const double ds = p_.dSafety();
+  const double cx = in.convoy.pose.x, cy = in.convoy.pose.y;
   double goal_angle;
-  if (mode_ == Behaviour::CIRCULAR_FORMATION) {
+  if (mode_ == Behaviour::CIRCULAR_FORMATION) {  // on the bisector between the ring's neighbours
     std::vector<RobotState> ring;
     for (const auto& s : in.scouts)
       if (s.id != id_ && std::hypot(s.pose.x - cx, s.pose.y - cy) <= p_.mc_enter * ds) ring.push_back(s);
     ring.push_back({id_, pose_, mode_});
     goal_angle = formationAngle(id_, cx, cy, ring);
-  } else {
+  } else {  // where the line scout-convoy meets the circle of radius d_safety
     goal_angle = std::atan2(pose_.y - cy, pose_.x - cx);
   }
-  const double gx = cx + ds * std::cos(goal_angle), gy = cy + ds * std::sin(goal_angle);
-  out.goal_x = gx;
-  out.goal_y = gy;
+  return {cx + ds * std::cos(goal_angle), cy + ds * std::sin(goal_angle)};
+}
 
-  // Obstacle avoidance: enter when the way is blocked, leave once it has been clear for 3 ticks.
-  // Like a bug algorithm, AO is left only once the scout is nearer the goal than where it met the
-  // obstacle, or the whole straight way is clear: no ping-pong at a concave building.
-  const double goal_dist = std::hypot(gx - pose_.x, gy - pose_.y);
-  const bool blocked = wayBlocked(gx, gy, p_.ao_lookahead + pose_.v) || stuck_ticks_ > 0;
+void ScoutBrain::enterOrLeaveAvoidance(Point goal) {
+  // Enter when the way is blocked, leave once it has been clear for 3 ticks. Like a bug algorithm,
+  // AO is left only once the scout is nearer the goal than where it met the obstacle, or the whole
+  // straight way is clear: no ping-pong at a concave building.
+  const double goal_dist = std::hypot(goal.x - pose_.x, goal.y - pose_.y);
+  const bool blocked = wayBlocked(goal.x, goal.y, p_.ao_lookahead + pose_.v) || stuck_ticks_ > 0;
   if (blocked) {
     ao_clear_ticks_ = 0;
     if (!ao_) ao_ = true, ao_replan_in_ = 0, ao_entry_dist_ = goal_dist;
-  } else if (ao_ && ++ao_clear_ticks_ >= 3 && (goal_dist < ao_entry_dist_ - 1.0 || !wayBlocked(gx, gy, goal_dist))) {
+  } else if (ao_ && ++ao_clear_ticks_ >= 3 &&
+             (goal_dist < ao_entry_dist_ - 1.0 || !wayBlocked(goal.x, goal.y, goal_dist))) {
     ao_ = false;
   }
-  double tx = gx, ty = gy;
-  if (ao_) {
-    // Follow the A* path on the scout's memory. The plan starts at the scout's cell and is redone
-    // every 5 ticks, and whenever the scout is no longer on it.
-    const Cell here = cellAt(pose_.x, pose_.y);
-    auto on_path = [&] {
-      for (std::size_t k = 0; k < ao_path_.size(); ++k)
-        if (ao_path_[k] == here) return k;
-      return ao_path_.size();
-    };
-    std::size_t at = on_path();
-    if (--ao_replan_in_ <= 0 || at >= ao_path_.size() || stuck_ticks_ > 2) {
-      planAround(gx, gy);
-      ao_replan_in_ = 5;
-      at = 0;
-    }
-    // Aim at the farthest of the next waypoints in straight reach through known free cells; the
-    // next one always is (A* moves cut no corner).
-    auto free = [&](Cell c) { return known_.inside(c) && known_[c] && !isObstacle(memory_[c]); };
-    tx = here.x + 0.5, ty = here.y + 0.5;
-    for (std::size_t k = at + 1; k < ao_path_.size() && k <= at + 2 + static_cast<std::size_t>(p_.v_scout); ++k) {
-      if (k == at + 1 || forSwept(pose_.x, pose_.y, ao_path_[k].x + 0.5, ao_path_[k].y + 0.5, free))
-        tx = ao_path_[k].x + 0.5, ty = ao_path_[k].y + 0.5;
-    }
-  }
+}
 
-  // Fuzzy control (paper IV.B.2-4).
-  const double dx = tx - pose_.x, dy = ty - pose_.y, d = std::hypot(dx, dy);
-  const double bearing = std::atan2(dy, dx);
+ScoutBrain::Point ScoutBrain::avoidanceWaypoint(Point goal) {
+  // The plan starts at the scout's cell and is redone every 5 ticks, and whenever the scout is no
+  // longer on it.
+  const Cell here = cellAt(pose_.x, pose_.y);
+  std::size_t at = std::find(ao_path_.begin(), ao_path_.end(), here) - ao_path_.begin();
+  if (--ao_replan_in_ <= 0 || at >= ao_path_.size() || stuck_ticks_ > 2) {
+    planAround(goal.x, goal.y);
+    ao_replan_in_ = 5;
+    at = 0;
+  }
+  // Aim at the farthest of the next waypoints in straight reach through known free cells; the
+  // next one always is (A* moves cut no corner).
+  auto free = [&](Cell c) { return known_.inside(c) && known_[c] && !isObstacle(memory_[c]); };
+  Point target{here.x + 0.5, here.y + 0.5};
+  for (std::size_t k = at + 1; k < ao_path_.size() && k <= at + 2 + static_cast<std::size_t>(p_.v_scout); ++k) {
+    if (k == at + 1 || forSwept(pose_.x, pose_.y, ao_path_[k].x + 0.5, ao_path_[k].y + 0.5, free))
+      target = {ao_path_[k].x + 0.5, ao_path_[k].y + 0.5};
+  }
+  return target;
+}
+
+ScoutBrain::Command ScoutBrain::control(const Pose& convoy, Point target) {
+  Command cmd{speedControl(convoy, target), 0};
+  if (ao_) {
+    // AO follows its A* path by pure pursuit: turn towards the waypoint, drive once aligned.
+    const double dx = target.x - pose_.x, dy = target.y - pose_.y;
+    const double err = wrapAngle(std::atan2(dy, dx) - pose_.heading);
+    cmd.omega = std::clamp(err, -p_.omega_max, p_.omega_max);
+    const double align = std::max(0.0, std::cos(err));
+    cmd.v = std::min(p_.v_scout, std::hypot(dx, dy)) * align * align;
+    prev_theta_.reset();
+  } else if (mode_ == Behaviour::MOVE_TO_CONVOY) {
+    cmd.omega = moveToConvoyTurn(convoy);
+  } else {
+    prev_theta_.reset();
+    cmd.omega = formationTurn(convoy, target);
+  }
+  return cmd;
+}
+
+double ScoutBrain::speedControl(const Pose& convoy, Point target) {
+  // d is signed, the goal's distance along the heading: integral action, no steady lag behind a
+  // moving slot.
+  const double dx = target.x - pose_.x, dy = target.y - pose_.y, d = std::hypot(dx, dy);
   const double d_along = dx * std::cos(pose_.heading) + dy * std::sin(pose_.heading);
   const double dd = prev_d_ ? d_along - *prev_d_ : 0.0;
   prev_d_ = d_along;
   double v = pose_.v + fz_.speed(d_along / (2 * p_.v_scout), dd / p_.v_scout) * 0.5 * p_.v_scout;
-  const double goal_speed = ao_ ? p_.v_scout : in.convoy.pose.v;
+  const double goal_speed = ao_ ? p_.v_scout : convoy.v;
   v = std::clamp(v, 0.0, std::min(p_.v_scout, d + goal_speed));
   const bool near_slot = !ao_ && mode_ == Behaviour::CIRCULAR_FORMATION && d < 2 * p_.v_scout + 2;
   if (!near_slot)  // a unicycle drives towards what is ahead: turn first, then go
-    v = std::min(v, p_.v_scout * std::max(0.0, std::cos(wrapAngle(bearing - pose_.heading))));
+    v = std::min(v, p_.v_scout * std::max(0.0, std::cos(wrapAngle(std::atan2(dy, dx) - pose_.heading))));
+  return v;
+}
 
-  double omega;
-  if (ao_) {
-    // AO follows its A* path by pure pursuit: turn towards the waypoint, drive once aligned.
-    const double err = wrapAngle(bearing - pose_.heading);
-    omega = std::clamp(err, -p_.omega_max, p_.omega_max);
-    const double align = std::max(0.0, std::cos(err));
-    v = std::min(p_.v_scout, d) * align * align;
-    prev_theta_.reset();
-  } else if (mode_ == Behaviour::MOVE_TO_CONVOY) {
-    const double bearing_c = std::atan2(cy - pose_.y, cx - pose_.x);
-    const double theta = wrapAngle(bearing_c - pose_.heading);
-    const double dtheta = prev_theta_ ? wrapAngle(theta - *prev_theta_) : 0.0;
-    prev_theta_ = theta;
-    omega = std::clamp(pose_.omega + fz_.turn_mc(theta / M_PI, dtheta / p_.omega_max) * 0.5 * p_.omega_max,
-                       -p_.omega_max, p_.omega_max);
-  } else {
-    prev_theta_.reset();
-    const bool convoy_moving = in.convoy.pose.v > 0.05;
-    double ref = bearing, lateral = 0;
-    if (!ao_ && convoy_moving && d < 2 * p_.v_scout + 2) {
-      ref = in.convoy.pose.heading;  // near the slot: keep pace with the convoy, fix the lateral offset
-      lateral = -dx * std::sin(ref) + dy * std::cos(ref);
-    }
-    const double theta = wrapAngle(pose_.heading - ref);
-    omega =
-        (d < 0.3 && !convoy_moving) ? 0.0 : fz_.turn_cf(theta / (M_PI / 2), lateral / (2 * p_.v_scout)) * p_.omega_max;
+double ScoutBrain::moveToConvoyTurn(const Pose& convoy) {
+  const double bearing_c = std::atan2(convoy.y - pose_.y, convoy.x - pose_.x);
+  const double theta = wrapAngle(bearing_c - pose_.heading);
+  const double dtheta = prev_theta_ ? wrapAngle(theta - *prev_theta_) : 0.0;
+  prev_theta_ = theta;
+  return std::clamp(pose_.omega + fz_.turn_mc(theta / M_PI, dtheta / p_.omega_max) * 0.5 * p_.omega_max, -p_.omega_max,
+                    p_.omega_max);
+}
+
+double ScoutBrain::formationTurn(const Pose& convoy, Point target) {
+  const double dx = target.x - pose_.x, dy = target.y - pose_.y, d = std::hypot(dx, dy);
+  const bool convoy_moving = convoy.v > 0.05;
+  double ref = std::atan2(dy, dx), lateral = 0;
+  if (convoy_moving && d < 2 * p_.v_scout + 2) {
+    ref = convoy.heading;  // near the slot: keep pace with the convoy, fix the lateral offset
+    lateral = -dx * std::sin(ref) + dy * std::cos(ref);
   }
+  const double theta = wrapAngle(pose_.heading - ref);
+  return (d < 0.3 && !convoy_moving) ? 0.0 : fz_.turn_cf(theta / (M_PI / 2), lateral / (2 * p_.v_scout)) * p_.omega_max;
+}
 
-  // Unicycle step; never into an unknown or obstacle cell.
+void ScoutBrain::move(Command cmd) {
+  // The whole step if every cell it crosses is known and free, else half of it, a quarter, none.
   Pose next = pose_;
-  next.heading = wrapAngle(pose_.heading + omega);
-  next.omega = omega;
+  next.heading = wrapAngle(pose_.heading + cmd.omega);
+  next.omega = cmd.omega;
   for (double scale : {1.0, 0.5, 0.25, 0.0}) {
-    const double step = v * scale;
+    const double step = cmd.v * scale;
     const double nx = pose_.x + step * std::cos(next.heading), ny = pose_.y + step * std::sin(next.heading);
     if (scale == 0.0 || stepFree(nx, ny)) {
       next.x = scale == 0.0 ? pose_.x : nx;
@@ -294,10 +322,8 @@ ScoutOutputs ScoutBrain::step(const ScoutInputs& in) {
       break;
     }
   }
-  stuck_ticks_ = (v > 0.05 && next.v < 1e-9) ? stuck_ticks_ + 1 : 0;
+  stuck_ticks_ = (cmd.v > 0.05 && next.v < 1e-9) ? stuck_ticks_ + 1 : 0;
   pose_ = next;
-  out.state = {id_, pose_, behaviour()};
-  return out;
 }
 
 Pose initialScoutPose(const TerrainMap& map, double sx, double sy, int id, int n) {

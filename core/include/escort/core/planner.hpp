@@ -1,8 +1,12 @@
 #pragma once
 /// @file planner.hpp
 /// @brief Planning outcomes and the from-scratch grid searches: A* (Hart, Nilsson & Raphael 1968)
-/// and Dijkstra (1959), on a CostGrid. Dijkstra is the oracle D* Lite is tested against; A* is the
-/// baseline of the planner benchmark.
+/// and Dijkstra (1959). gridAStar() is escort's one A*, on any 8-connected grid: on a CostGrid it is
+/// the baseline of the planner benchmark (aStar()), on a scout's memory its obstacle avoidance
+/// (paper IV.B.5). Dijkstra is the oracle D* Lite is tested against.
+#include <algorithm>
+#include <concepts>
+#include <cstdint>
 #include <vector>
 
 #include "escort/core/cost_grid.hpp"
@@ -23,7 +27,114 @@ struct PlanResult {
   std::size_t expanded = 0;   ///< vertices expanded by the search (work measure)
 };
 
-/// @brief A* from scratch, start to goal, with the grid's octile heuristic.
+/// @brief What gridAStar() searches: an 8-connected grid of cells, each with a vertex index in
+/// [0, size()), the cost of a step to neighbour k (kNeighbourDx/Dy; kInfinity when it may not be
+/// taken, or leaves the grid) and a consistent heuristic (never more than a step's cost plus the
+/// heuristic of the cell it reaches), so that no expanded vertex is ever improved.
+template <typename S>
+concept AStarGrid = requires(const S& s, Cell c, int k, std::uint32_t v) {
+  typename S::CostType;
+  { S::kInfinity } -> std::convertible_to<typename S::CostType>;
+  { s.size() } -> std::convertible_to<std::size_t>;
+  { s.index(c) } -> std::convertible_to<std::uint32_t>;
+  { s.cellOf(v) } -> std::same_as<Cell>;
+  { s.edge(c, k) } -> std::convertible_to<typename S::CostType>;
+  { s.heuristic(c, c) } -> std::convertible_to<typename S::CostType>;
+};
+
+/// @brief Which of two open vertices of equal f = g + h A* expands first.
+enum class AStarTies {
+  DEEPER_FIRST,      ///< the larger g: the one nearer the goal
+  LOWER_INDEX_FIRST  ///< the smaller vertex index
+};
+
+/// @brief A*'s state, kept between searches so that a search reuses the memory of the last.
+template <typename C>
+struct AStarBuffers {
+  /// @brief An open-list entry: f = g + h and g of vertex v when it was pushed.
+  struct Entry {
+    C f;
+    C g;
+    std::uint32_t v;
+  };
+  std::vector<C> g;                   ///< cost from the start of each vertex, kInfinity when not reached
+  std::vector<std::uint32_t> parent;  ///< the vertex each was reached from, kNoParent for the start
+  std::vector<Entry> open;            ///< the open list, a binary heap
+  static constexpr std::uint32_t kNoParent = UINT32_MAX;
+};
+
+/// @brief What a gridAStar() search found.
+struct AStarOutcome {
+  bool reached = false;       ///< the goal was expanded
+  std::uint32_t nearest = 0;  ///< the goal when reached, else the expanded vertex of least heuristic (the first)
+  std::size_t expanded = 0;   ///< vertices expanded (work measure)
+};
+
+/// @brief A* (Hart, Nilsson & Raphael 1968) from @p start to @p goal on @p grid, without a closed
+/// list: an entry is stale when its g is no longer the vertex's. Fills @p buf's g and parent.
+template <AStarTies kTies, AStarGrid S>
+AStarOutcome gridAStar(const S& grid, Cell start, Cell goal, AStarBuffers<typename S::CostType>& buf) {
+  using C = typename S::CostType;
+  using Entry = typename AStarBuffers<C>::Entry;
+  // The heap's "greater": the top is the least f, ties broken by kTies.
+  auto later = [](const Entry& a, const Entry& b) {
+    if constexpr (kTies == AStarTies::DEEPER_FIRST)
+      return a.f > b.f || (a.f == b.f && a.g < b.g);
+    else
+      return a.f > b.f || (a.f == b.f && a.v > b.v);
+  };
+  buf.g.assign(grid.size(), S::kInfinity);
+  buf.parent.assign(grid.size(), AStarBuffers<C>::kNoParent);
+  buf.open.clear();
+  auto push = [&](Entry e) {
+    buf.open.push_back(e);
+    std::push_heap(buf.open.begin(), buf.open.end(), later);
+  };
+  const std::uint32_t s = grid.index(start), t = grid.index(goal);
+  AStarOutcome out{false, s, 0};
+  C nearest_h = grid.heuristic(start, goal);
+  buf.g[s] = 0;
+  push({nearest_h, 0, s});
+  while (!buf.open.empty()) {
+    std::pop_heap(buf.open.begin(), buf.open.end(), later);
+    const Entry e = buf.open.back();
+    buf.open.pop_back();
+    if (e.g != buf.g[e.v]) continue;
+    ++out.expanded;
+    const Cell cu = grid.cellOf(e.v);
+    if (const C h = grid.heuristic(cu, goal); h < nearest_h) nearest_h = h, out.nearest = e.v;
+    if (e.v == t) {
+      out.reached = true;
+      break;
+    }
+    for (int k = 0; k < 8; ++k) {
+      const C c = grid.edge(cu, k);
+      if (c >= S::kInfinity) continue;
+      const Cell cv{cu.x + kNeighbourDx[k], cu.y + kNeighbourDy[k]};
+      const std::uint32_t v = grid.index(cv);
+      const C g = e.g + c;
+      if (g >= buf.g[v]) continue;
+      buf.g[v] = g;
+      buf.parent[v] = e.v;
+      push({g + grid.heuristic(cv, goal), g, v});
+    }
+  }
+  if (out.reached) out.nearest = t;
+  return out;
+}
+
+/// @brief The cells from the start of the last gridAStar() search to @p end, start first, into
+/// @p path.
+template <AStarGrid S>
+void tracePath(const S& grid, const AStarBuffers<typename S::CostType>& buf, std::uint32_t end,
+               std::vector<Cell>& path) {
+  path.clear();
+  for (std::uint32_t v = end; v != AStarBuffers<typename S::CostType>::kNoParent; v = buf.parent[v])
+    path.push_back(grid.cellOf(v));
+  std::reverse(path.begin(), path.end());
+}
+
+/// @brief A* from scratch on a CostGrid, start to goal, with the grid's octile heuristic.
 PlanResult aStar(const CostGrid& grid, Cell start, Cell goal);
 
 /// @brief Dijkstra from @p goal over reversed edges: the exact cost-to-goal of every cell

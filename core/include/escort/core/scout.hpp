@@ -27,6 +27,7 @@
 #include "escort/core/belief_map.hpp"
 #include "escort/core/fuzzy.hpp"
 #include "escort/core/mission_params.hpp"
+#include "escort/core/planner.hpp"
 #include "escort/core/terrain.hpp"
 #include "escort/core/visibility.hpp"
 
@@ -80,7 +81,26 @@ class ScoutBrain {
   const Grid<std::uint8_t>& known() const { return known_; }
 
  private:
+  struct Point {  // cells
+    double x, y;
+  };
+  struct Command {
+    double v;      // cells/tick
+    double omega;  // radians/tick
+  };
+
+  // The parts of a step, in the order of paper IV.B.
   void sense(const ScoutInputs& in, ScoutOutputs& out);
+  void chooseBehaviour(const Pose& convoy);                // IV.B.1: CF or MC, with hysteresis
+  Point goalPosition(const ScoutInputs& in) const;         // IV.B.1: Rc'
+  void enterOrLeaveAvoidance(Point goal);                  // IV.B.5: AO on and off
+  Point avoidanceWaypoint(Point goal);                     // IV.B.5: along the A* path
+  Command control(const Pose& convoy, Point target);       // IV.B.2-4: the fuzzy controllers
+  double speedControl(const Pose& convoy, Point target);   // dv = f(d, dd)
+  double moveToConvoyTurn(const Pose& convoy);             // IV.B.4: domega = f(theta, dtheta)
+  double formationTurn(const Pose& convoy, Point target);  // IV.B.3: omega = f(theta, d_omega)
+  void move(Command cmd);                                  // unicycle, never into an unknown or obstacle cell
+
   bool wayBlocked(double tx, double ty, double lookahead) const;
   bool planAround(double gx, double gy);
   bool planInWindow(double gx, double gy, double reach, int margin);
@@ -101,8 +121,7 @@ class ScoutBrain {
   int ao_clear_ticks_ = 0;
   double ao_entry_dist_ = 0;
   std::vector<Cell> ao_path_;
-  std::vector<float> ao_dist_;  // A* buffers, reused
-  std::vector<int> ao_parent_;
+  AStarBuffers<float> ao_search_;  // reused: a fresh window each tick would cost page faults
   int ao_replan_in_ = 0;
   int stuck_ticks_ = 0;
   std::optional<double> prev_d_, prev_theta_;
