@@ -74,6 +74,11 @@ class World {
   double distanceToGoal(const Pose& convoy) const;
 
  private:
+  // The parts of score(), paper V's measures and the formation's.
+  void scoreConvoyPath(const Pose& convoy);  // path length, street deviations, trajectory digest
+  void scoreSightings(const RobotState& convoy, const std::vector<RobotState>& scouts);  // exposure, contacts
+  void scoreFormation(const Pose& convoy, const std::vector<RobotState>& scouts);
+
   TerrainMap map_;
   MissionParams p_;
   std::vector<IntruderBrain> brains_;
