@@ -10,6 +10,7 @@ escort_add_unit_test(test_core
   core/test_scout.cpp
   core/test_terrain.cpp
   core/test_visibility.cpp
+  core/test_world.cpp
 )
 
 # escort_app: configuration files, PNG files, the report.

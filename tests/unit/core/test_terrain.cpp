@@ -62,3 +62,12 @@ TEST(Terrain, digestChangesWithAnyByte) {
   b(7, 7) = 4;
   EXPECT_NE(digest(a), digest(b));
 }
+
+TEST(Terrain, digestIsTheOneEveryBuildHasSent) {
+  // The map digest goes on the wire: FNV-1a from escort's basis over the width and the height (as
+  // whole words), then the cells. A change of basis, order or width would break old peers.
+  Grid<std::uint8_t> g(3, 2);
+  const std::uint8_t values[] = {0, 1, 128, 255, 7, 200};
+  for (std::size_t i = 0; i < g.size(); ++i) g.at(i) = values[i];
+  EXPECT_EQ(digest(g), 0x128c637997ff1febULL);
+}
