@@ -17,7 +17,6 @@ bool lineOfSight(const Grid<std::uint8_t>& cells, Cell from, Cell to) {
   return clear;
 }
 
-
 void FootprintSensor::buildRays(double radius) {
   // Insert every ray (clipped to the disc) into a trie keyed by offset, then flatten it
   // depth-first with the end of each subtree.

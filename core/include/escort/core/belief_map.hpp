@@ -114,8 +114,8 @@ class BeliefMap {
   Grid<std::uint8_t> dirty_;
   std::vector<CellChange> changes_;
   std::map<int, Known> intruders_;
-  std::map<int, Cell> drawn_;  // intruder cells the danger layer currently shows
-  std::vector<Cell> disc_;     // offsets within the inflation radius
+  std::map<int, Cell> drawn_;                // intruder cells the danger layer currently shows
+  std::vector<Cell> disc_;                   // offsets within the inflation radius
   std::vector<std::uint8_t> danger_levels_;  // danger level of each squared distance below R^2
   CostGrid costs_;
   std::size_t known_count_ = 0;

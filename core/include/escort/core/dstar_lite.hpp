@@ -102,7 +102,7 @@ class DStarLite {
   std::uint32_t start_i_ = 0, goal_i_ = 0;
   Cost km_ = 0;
   std::vector<Cost> g_, rhs_;
-  std::vector<std::uint32_t> pos_;  // slot in heap_, or kNotQueued
+  std::vector<std::uint32_t> pos_;    // slot in heap_, or kNotQueued
   std::vector<std::uint8_t> border_;  // 1 on the map's border rows and columns
   std::int64_t offset_[8] = {};       // index offset of neighbour k
   std::uint64_t magic_ = 0;           // ceil(2^37 / width): exact division for < 2^24 cells, width < 2^13

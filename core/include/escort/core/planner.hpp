@@ -29,8 +29,9 @@ struct PlanResult {
 
 /// @brief What gridAStar() searches: an 8-connected grid of cells, each with a vertex index in
 /// [0, size()), the cost of a step to neighbour k (kNeighbourDx/Dy; kInfinity when it may not be
-/// taken, or leaves the grid) and a consistent heuristic (never more than a step's cost plus the
-/// heuristic of the cell it reaches), so that no expanded vertex is ever improved.
+/// taken, or leaves the grid) and a heuristic of the cost to the goal. With a consistent heuristic
+/// (never more than a step's cost plus the heuristic where the step lands) the path found is
+/// optimal and no vertex is expanded twice.
 template <typename S>
 concept AStarGrid = requires(const S& s, Cell c, int k, std::uint32_t v) {
   typename S::CostType;
@@ -71,7 +72,8 @@ struct AStarOutcome {
 };
 
 /// @brief A* (Hart, Nilsson & Raphael 1968) from @p start to @p goal on @p grid, without a closed
-/// list: an entry is stale when its g is no longer the vertex's. Fills @p buf's g and parent.
+/// list: an open entry is stale when its g is no longer the vertex's, and a vertex whose g improves
+/// after its expansion (a heuristic rounded in float) is expanded again. Fills @p buf's g and parent.
 template <AStarTies kTies, AStarGrid S>
 AStarOutcome gridAStar(const S& grid, Cell start, Cell goal, AStarBuffers<typename S::CostType>& buf) {
   using C = typename S::CostType;

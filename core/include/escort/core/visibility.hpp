@@ -57,16 +57,15 @@ class FootprintSensor {
     if (radius != ray_radius_) buildRays(radius);
     f(cells.index(center));
     const int w = cells.width(), h = cells.height();
-    const bool interior = center.x - ray_radius_ >= 0 && center.y - ray_radius_ >= 0 &&
-                          center.x + ray_radius_ < w && center.y + ray_radius_ < h;
+    const bool interior = center.x - ray_radius_ >= 0 && center.y - ray_radius_ >= 0 && center.x + ray_radius_ < w &&
+                          center.y + ray_radius_ < h;
     const std::uint8_t* data = cells.data();
     const std::size_t base = cells.index(center);
     const RayNode* rays = rays_.data();
     const std::size_t n_rays = rays_.size();
     if (ray_width_ != w) {  // index offsets of the nodes for this map width
       ray_offset_.resize(n_rays);
-      for (std::size_t k = 0; k < n_rays; ++k)
-        ray_offset_[k] = static_cast<std::int32_t>(rays[k].dy) * w + rays[k].dx;
+      for (std::size_t k = 0; k < n_rays; ++k) ray_offset_[k] = static_cast<std::int32_t>(rays[k].dy) * w + rays[k].dx;
       ray_width_ = w;
     }
     const std::int32_t* offset = ray_offset_.data();
