@@ -18,6 +18,8 @@ mission:
   max_ticks: 4000                 # the mission ends with outcome timeout after this many ticks (ticks); [1, 1000000]
   scouts: 8                       # number of scouts (robots); [0, 64]
   goal_tolerance: 1.5             # the convoy has arrived when this close to the goal (cells); [0.5, 50]
+  clock_timeout: 10               # a robot that gets no clock for this long ends with a message (exit 1) (seconds); [0.5, 3600]
+  stall_timeout: 10               # a lockstep world that gets no team sample for this long ends the mission with outcome stalled (seconds); [0.5, 3600]
 
 convoy:
   v_convoy: 1                     # maximum convoy speed v_convoy (cells/tick); [0.05, 10]

@@ -32,6 +32,10 @@ std::vector<ConfigKey> makeSchema() {
           "the mission ends with outcome timeout after this many ticks"),
       num("mission.scouts", I, "8", 0, 64, "robots", "number of scouts"),
       num("mission.goal_tolerance", D, "1.5", 0.5, 50, "cells", "the convoy has arrived when this close to the goal"),
+      num("mission.clock_timeout", D, "10", 0.5, 3600, "seconds",
+          "a robot that gets no clock for this long ends with a message (exit 1)"),
+      num("mission.stall_timeout", D, "10", 0.5, 3600, "seconds",
+          "a lockstep world that gets no team sample for this long ends the mission with outcome stalled"),
       // The convoy (paper III.D).
       num("convoy.v_convoy", D, "1", 0.05, 10, "cells/tick", "maximum convoy speed v_convoy"),
       num("convoy.r_convoy", D, "15", 1, 200, "cells", "convoy sensor range r_convoy"),

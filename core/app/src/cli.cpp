@@ -26,9 +26,12 @@ std::optional<int> parseArgs(CLI::App& app, int argc, char** argv) {
 int runMain(const std::string& program, const std::function<int()>& body) {
   try {
     return body();
-  } catch (const Error& e) {
+  } catch (const InputError& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const Error& e) {
+    std::cerr << program << ": error: " << e.what() << "\n";
+    return kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << program << ": fatal: " << e.what() << "\n";
     return kExitFailure;

@@ -102,7 +102,7 @@ void loadProfiles() {
   std::call_once(g_profiles_once, [] {
     const auto file = qosFile();
     if (!std::filesystem::exists(file))
-      throw Error("DDS QoS profile file " + file + " not found (set ESCORT_QOS_FILE)");
+      throw ConfigError("DDS QoS profile file " + file + " not found (set ESCORT_QOS_FILE)");
     check(DomainParticipantFactory::get_instance()->load_XML_profiles_file(file), "loading QoS profiles " + file);
   });
 }

@@ -13,22 +13,29 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// @brief A bad configuration key, type or value (exit code 2).
-class ConfigError : public Error {
+/// @brief Bad input: usage, configuration, map or key material (exit code 2). Every other Error
+/// is a runtime fault (exit code 1).
+class InputError : public Error {
  public:
   using Error::Error;
+};
+
+/// @brief A bad configuration key, type or value (exit code 2).
+class ConfigError : public InputError {
+ public:
+  using InputError::InputError;
 };
 
 /// @brief A map file that is missing, of the wrong kind or too small (exit code 2).
-class MapError : public Error {
+class MapError : public InputError {
  public:
-  using Error::Error;
+  using InputError::InputError;
 };
 
 /// @brief Bad command-line usage (exit code 2).
-class UsageError : public Error {
+class UsageError : public InputError {
  public:
-  using Error::Error;
+  using InputError::InputError;
 };
 
 }  // namespace escort

@@ -33,8 +33,8 @@ void addConfigOptions(CLI::App& app, ConfigOptions& options);
 /// and returns kExitBadInput; returns nullopt when the program should go on.
 std::optional<int> parseArgs(CLI::App& app, int argc, char** argv);
 
-/// @brief Runs @p body, mapping escort::Error and std::exception to a message on stderr (prefixed
-/// by @p program) and the exit code: kExitBadInput for bad input, kExitFailure otherwise.
+/// @brief Runs @p body, mapping escort::InputError, escort::Error and std::exception to a message on
+/// stderr (prefixed by @p program) and the exit code: kExitBadInput for bad input, kExitFailure otherwise.
 int runMain(const std::string& program, const std::function<int()>& body);
 
 }  // namespace escort::app
