@@ -32,3 +32,9 @@ format:
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log
+
+# The container image and docker/compose.yaml for real (a Docker engine, root or docker group;
+# several minutes): tests/containers/test_containers.sh. A skip (no engine can run) is not a failure.
+.PHONY: test-containers
+test-containers:
+	@tests/containers/test_containers.sh || { rc=$$?; [ $$rc -eq 77 ] || exit $$rc; }

@@ -14,7 +14,17 @@ extra_cleanup() {
   for h in "${hosts[@]}"; do ip netns del "$tag-$h" 2>/dev/null || true; done
   ip netns del "$tag-sw" 2>/dev/null || true
 }
+# The switch is a bridge in a namespace of its own, so that the host's netfilter never sees its
+# frames (a Docker daemon sets the host's FORWARD policy to DROP). Where br_netfilter is loaded,
+# bridged frames still go through the iptables of the bridge's namespace: bridge-nf-call-* are per
+# namespace since Linux 5.3 and 1 in a new one; off in this one (earlier kernels: host-wide, left alone).
 ip netns add "$tag-sw"
+if [[ -e /proc/sys/net/bridge/bridge-nf-call-iptables ]] \
+  && printf '%s\n' 5.3 "$(uname -r | cut -d- -f1)" | sort -CV; then
+  ip netns exec "$tag-sw" sysctl -qw net.bridge.bridge-nf-call-iptables=0 \
+    net.bridge.bridge-nf-call-ip6tables=0 net.bridge.bridge-nf-call-arptables=0 \
+    || echo "note: bridge-nf-call-* stay on in the switch namespace"
+fi
 ip -n "$tag-sw" link add br0 type bridge
 ip -n "$tag-sw" link set br0 up
 n=1
