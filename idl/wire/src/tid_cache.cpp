@@ -1,16 +1,8 @@
-// A per-thread cache for syscall(SYS_gettid), interposed on libc's syscall() for the processes that
-// link escort_dds.
-//
-// Why: Debian builds libfastrtps 2.9 without NDEBUG, so its assertions run, and WriterProxy's
-// ownership assertions ask the kernel for the thread id, syscall(SYS_gettid), several times for every
-// DATA and HEARTBEAT a reader receives: about 400 system calls a lockstep tick for the default team
-// (measured with `strace -f -c escort-launch`), and 16 % of escort-world's CPU time under
-// `perf record` on this paravirtualised machine, where every system call is dear. A thread's id never
-// changes, so the first answer is kept per thread; every other system call number goes to libc.
-//
-// How: an executable's dynamic symbols come first in the lookup scope, and the linker exports a
-// symbol the executable defines when a shared library it links (libfastrtps) refers to it. The forked
-// child of a threaded process keeps the forking thread's cache, so pthread_atfork clears it there.
+// A per-thread cache for syscall(SYS_gettid), interposed on libc's syscall() in every program that
+// links escort_wire (option ESCORT_TID_CACHE): libfastrtps 2.9's assertions ask for the thread id
+// several times per received sample, and a thread's id never changes (docs/performance.md).
+// An executable's definition of syscall() comes first in the lookup scope, so libfastrtps calls it;
+// a forked child keeps the forking thread's cache, so pthread_atfork clears it there.
 #include <dlfcn.h>
 #include <pthread.h>
 #include <sys/syscall.h>
