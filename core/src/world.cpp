@@ -14,6 +14,8 @@ const char* toString(Outcome o) {
       return "timeout";
     case Outcome::CONVOY_LOST:
       return "convoy_lost";
+    case Outcome::STALLED:
+      return "stalled";
     case Outcome::RUNNING:
       break;
   }

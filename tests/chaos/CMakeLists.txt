@@ -11,3 +11,9 @@ add_test(NAME test_rogue COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_rogue.sh)
 set_tests_properties(test_rogue PROPERTIES
   ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_DOMAIN=120;ESCORT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   TIMEOUT 2400 LABELS chaos RUN_SERIAL TRUE DISABLED TRUE)
+
+# A SIGKILLed escort-launch leaves no child running (issue 14).
+add_test(NAME test_orphans COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_orphans.sh)
+set_tests_properties(test_orphans PROPERTIES
+  ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_DOMAIN=76;ESCORT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  TIMEOUT 300 LABELS chaos RUN_SERIAL TRUE)

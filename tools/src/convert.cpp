@@ -94,6 +94,8 @@ nlohmann::ordered_json toJson(const msg::Status& m) {
                            {"distance_to_goal", m.distance_to_goal()},
                            {"convoy_contacts", m.convoy_contacts()},
                            {"scout_contacts", m.scout_contacts()}};
+  auto& rejected = j["rejected"] = nlohmann::ordered_json::object();
+  for (const auto& r : m.rejected()) rejected[r.topic()][r.reason()] = r.count();
   if (!m.report_json().empty()) j["report"] = nlohmann::ordered_json::parse(m.report_json(), nullptr, false);
   return j;
 }

@@ -29,6 +29,7 @@ struct Args {
   bool lockstep = false, quiet = false, clean_only = false;
   std::string report_file, picture_file, stats_file, rss_file, map_file, log_dir, sched;
   std::vector<std::string> kills;
+  double wall_limit = 600;
 };
 
 void addOptions(CLI::App& app, Args& a) {
@@ -50,6 +51,9 @@ void addOptions(CLI::App& app, Args& a) {
   app.add_option("--stats", a.stats_file, "write tick round-trip statistics (JSON) here");
   app.add_option("--rss", a.rss_file, "write each process's peak resident memory (JSON) here");
   app.add_flag("-q,--quiet", a.quiet, "no progress lines");
+  app.add_option("--wall-limit", a.wall_limit, "seconds after which the launcher stops the mission and exits 1")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--sched", a.sched,
                  "scheduling policy of the processes: batch (default in lockstep: fewer preemptions, more "
                  "throughput) or other (default with --rate: lowest latency)")
@@ -96,6 +100,7 @@ escort::tools::LaunchOptions launchOptions(Args& a) {
   o.rss_file = a.rss_file;
   o.map_file = a.map_file;
   o.sched = a.sched;
+  o.wall_limit_s = a.wall_limit;
   o.quiet = a.quiet;
   return o;
 }

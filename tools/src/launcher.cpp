@@ -3,7 +3,7 @@
 #include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,6 +21,7 @@
 #include "escort/app/outcome.hpp"
 #include "escort/core/error.hpp"
 #include "escort/msg/escortPubSubTypes.h"
+#include "escort/wire/take.hpp"
 
 extern char** environ;
 
@@ -32,19 +33,30 @@ using SteadyClock = std::chrono::steady_clock;
 
 namespace {
 
+// In the child between fork and exec: async-signal-safe calls only. Exits 127 when it cannot exec.
+[[noreturn]] void execChild(char* const* args, const char* log, pid_t parent) {
+  // A launcher SIGKILLed (no chance to clean up) takes its mission with it: posix_spawn cannot ask this.
+  if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != parent) _exit(127);  // the parent is gone already
+  const int out = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int in = open("/dev/null", O_RDONLY);
+  if (out < 0 || in < 0 || dup2(out, STDOUT_FILENO) < 0 || dup2(out, STDERR_FILENO) < 0 || dup2(in, STDIN_FILENO) < 0)
+    _exit(127);
+  if (out > STDERR_FILENO) close(out);
+  if (in > STDERR_FILENO) close(in);
+  execve(args[0], args, environ);
+  _exit(127);
+}
+
 pid_t spawn(const std::vector<std::string>& argv, const fs::path& log) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  std::vector<char*> args;
+  std::vector<char*> args;  // built before fork: the child may not allocate
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw Error("cannot start " + argv[0] + ": " + std::strerror(rc));
+  if (access(args[0], X_OK) != 0) throw Error("cannot start " + argv[0] + ": " + std::strerror(errno));
+  const std::string log_path = log.string();
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) throw Error("cannot start " + argv[0] + ": " + std::strerror(errno));
+  if (pid == 0) execChild(args.data(), log_path.c_str(), parent);
   return pid;
 }
 
@@ -157,7 +169,7 @@ int Launcher::run() {
   openMonitor();
   supervise();
   // The world has ended (or we were stopped): the robots follow its last clock; then make sure.
-  stopAll(0, wire::stopRequested() ? 0ms : 8000ms);
+  stopAll(0, wire::stopRequested() || wall_exceeded_ ? 0ms : 8000ms);
   stopAll(SIGTERM, 5000ms);
   stopAll(SIGKILL, 2000ms);
   cleanShm();
@@ -240,8 +252,16 @@ void Launcher::openMonitor() {
 void Launcher::supervise() {
   last_print_ = SteadyClock::now() - 10s;
   last_rss_ = last_reap_ = SteadyClock::now();
+  const auto wall_end = SteadyClock::now() + std::chrono::duration<double>(opt_.wall_limit_s);
   const Child* world = find(Role::WORLD);
   while (world->running && !wire::stopRequested()) {
+    if (SteadyClock::now() > wall_end) {  // no mission may hang its launcher for ever
+      wall_exceeded_ = true;
+      std::printf("escort-launch: the mission exceeded its wall limit of %.0f s (--wall-limit); stopping it\n",
+                  opt_.wall_limit_s);
+      std::fflush(stdout);
+      return;
+    }
     if (!status_r_)
       std::this_thread::sleep_for(50ms);
     else
@@ -259,19 +279,14 @@ void Launcher::readStatus() {
   if (!status_r_) return;
   msg::Status st;
   eprosima::fastdds::dds::SampleInfo info;
-  ReturnCode_t rc;
-  while ((rc = status_r_->take_next_sample(&st, &info)) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data) continue;
+  for (wire::TakeStatus ts; (ts = wire::takeNext(status_r_, st, info)) != wire::TakeStatus::NONE;) {
+    if (ts != wire::TakeStatus::OK) continue;  // an undecodable sample (consumed): not the world's
     tick_ = static_cast<long>(st.tick());
     if (opt_.quiet || SteadyClock::now() - last_print_ <= 1s) continue;
     std::printf("tick %5ld  to goal %7.1f cells  convoy contacts %3u  scout contacts %4u\n", tick_,
                 st.distance_to_goal(), st.convoy_contacts(), st.scout_contacts());
     std::fflush(stdout);
     last_print_ = SteadyClock::now();
-  }
-  if (rc != ReturnCode_t::RETCODE_NO_DATA && !take_failed_) {  // status lost: kills may come late
-    take_failed_ = true;
-    std::fprintf(stderr, "escort-launch: error: take on escort/status failed (return code %u; logged once)\n", rc());
   }
 }
 
@@ -316,7 +331,8 @@ void Launcher::reapEnded() {
 void Launcher::stopAll(int sig, std::chrono::milliseconds grace) {
   for (auto& c : children_)
     if (c.running) {
-      if (sig != 0 && !wire::stopRequested())  // a process that outlives its mission is a defect: say so
+      if (sig != 0 && !wire::stopRequested() &&
+          !wall_exceeded_)  // a process that outlives its mission is a defect: say so
         std::fprintf(stderr, "escort-launch: %s (pid %d) has not exited; sending %s (its log: %s)\n", c.name.c_str(),
                      c.pid, sig == SIGTERM ? "SIGTERM" : "SIGKILL", c.log.c_str());
       ::kill(c.pid, sig);
@@ -352,6 +368,10 @@ void Launcher::writeRss() const {
 }
 
 int Launcher::result() const {
+  if (wall_exceeded_) {
+    std::printf("stopped at the wall limit; logs in %s\n", opt_.logs.c_str());
+    return app::kExitFailure;
+  }
   if (wire::stopRequested()) {
     std::printf("stopped; logs in %s\n", opt_.logs.c_str());
     return app::kExitFailure;

@@ -31,6 +31,7 @@ struct LaunchOptions {
   std::string picture_file, stats_file, rss_file, map_file;  ///< optional; empty: none
   std::map<int, long> kill_at;                               ///< scout id -> tick at which to SIGKILL it
   std::string sched;                                         ///< "batch", "other"; empty: batch in lockstep
+  double wall_limit_s = 600;                                 ///< seconds the whole mission may take
   bool quiet = false;
 };
 
@@ -50,7 +51,8 @@ struct Child {
   long peak_rss_kb = 0;
 };
 
-/// @brief One mission's processes, from start to clean-up.
+/// @brief One mission's processes, from start to clean-up. Each child gets SIGKILL when the launcher
+/// dies (PR_SET_PDEATHSIG), so that none flies on as an orphan.
 class Launcher {
  public:
   explicit Launcher(LaunchOptions options);
@@ -95,9 +97,9 @@ class Launcher {
   std::vector<Child> children_;
   std::unique_ptr<wire::Participant> monitor_;  // only for progress lines and scheduled kills
   eprosima::fastdds::dds::DataReader* status_r_ = nullptr;
-  long tick_ = -1;       // the mission's last tick seen on escort/status
-  bool failed_ = false;  // a process failed that the launcher did not kill
-  bool take_failed_ = false;
+  long tick_ = -1;              // the mission's last tick seen on escort/status
+  bool failed_ = false;         // a process failed that the launcher did not kill
+  bool wall_exceeded_ = false;  // the mission outlived --wall-limit: stopped
   std::chrono::steady_clock::time_point last_print_, last_rss_, last_reap_;
 };
 

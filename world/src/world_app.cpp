@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -18,6 +19,7 @@
 #include "escort/core/render.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/convert.hpp"
+#include "escort/wire/take.hpp"
 #include "escort/wire/timing.hpp"
 
 namespace escort::world {
@@ -33,6 +35,7 @@ constexpr long long kConvoyGraceS =
 void PoseInbox::expect(std::uint64_t tick) {
   std::lock_guard lock(mutex_);
   tick_ = tick;
+  team_window_.advance(tick);
   for (const auto& s : inbox_)
     if (s.source == Source::TEAM && s.team_tick == tick) woken_ = true;
 }
@@ -56,16 +59,69 @@ void PoseInbox::wake() {
   cv_.notify_one();
 }
 
-void PoseInbox::on_data_available(fdds::DataReader* reader) {
-  fdds::SampleInfo info;
+namespace {
+// Topic names as strings once: a rejection's counter key costs no allocation per sample.
+const std::string kTeamTopic = wire::topic::kTeam, kPoseTopic = wire::topic::kPose, kReportTopic = wire::topic::kReport,
+                  kPlanTopic = wire::topic::kPlan;
+
+void wrapHeading(msg::RobotPose& p) { p.heading(std::remainder(p.heading(), 2 * M_PI)); }
+void wrapHeading(msg::Report& m) { wrapHeading(m.pose()); }
+void wrapHeading(msg::TeamPoses& m) {
+  for (auto& p : m.poses()) wrapHeading(p);
+}
+
+// wire::validate bounds |heading| by 2 pi, but a scout's first heading (initialScoutPose) reaches
+// 3 pi: such a pose is judged by its heading wrapped, and used as it came (the digest depends on it).
+template <class M>
+wire::Reason validatePoses(const M& m, const wire::Limits& l) {
+  const auto r = wire::validate(m, l);
+  if (r != wire::Reason::BAD_VALUE) return r;
+  M wrapped = m;  // a copy on this rare path only
+  wrapHeading(wrapped);
+  return wire::validate(wrapped, l);
+}
+
+std::string guidText(const eprosima::fastrtps::rtps::GUID_t& g) {
+  std::ostringstream out;
+  out << g;
+  return out.str();
+}
+}  // namespace
+
+void PoseInbox::setLimits(const wire::Limits& limits) {
+  limits_ = limits;
+  convoy_gate_.emplace(limits);
+}
+
+bool PoseInbox::fromConvoy(const eprosima::fastrtps::rtps::GUID_t& writer) {
+  std::lock_guard lock(mutex_);
+  return convoy_ && *convoy_ == writer.guidPrefix;
+}
+
+void PoseInbox::reject(const std::string& topic, wire::Reason reason, const eprosima::fastrtps::rtps::GUID_t& writer) {
+  if (rejections_.note(topic, reason, writer))
+    std::fprintf(stderr, "escort-world: rejected %s sample from %s: %s\n", topic.c_str(), guidText(writer).c_str(),
+                 wire::toString(reason));
+}
+
+wire::Reason PoseInbox::checkTeam(const msg::TeamPoses& m, const eprosima::fastrtps::rtps::GUID_t& writer) {
+  if (auto r = validatePoses(m, limits_); r != wire::Reason::OK) return r;
+  if (!convoy_ || *convoy_ != writer.guidPrefix) return wire::Reason::WRONG_WRITER;
+  if (auto r = team_window_.check(m.tick()); r != wire::Reason::OK) return r;
+  return convoy_gate_->check(m.poses().front());  // a convoy at the goal in one jump is forged
+}
+
+void PoseInbox::takeTeam(fdds::DataReader* reader) {
   bool wake_up = false;
-  {
-    std::lock_guard lock(mutex_);
-    ReturnCode_t rc;
-    if (reader == team_reader_) {
-      msg::TeamPoses m;
-      while ((rc = reader->take_next_sample(&m, &info)) == ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data) continue;
+  wire::takeEach<msg::TeamPoses>(
+      reader,
+      [&](msg::TeamPoses& m, const fdds::SampleInfo& info) {
+        std::unique_lock lock(mutex_);
+        if (auto r = checkTeam(m, info.sample_identity.writer_guid()); r != wire::Reason::OK) {
+          lock.unlock();
+          reject(kTeamTopic, r, info.sample_identity.writer_guid());
+          return;
+        }
         for (auto& pose : m.poses()) {
           Sample s;
           s.source = Source::TEAM;
@@ -73,42 +129,76 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
           s.team_tick = m.tick();
           inbox_.push_back(std::move(s));
         }
-        if (m.tick() == tick_) wake_up = true;
-      }
-      faults_.checkTake(rc, "take on escort/team");
-    } else if (reader == report_reader_) {
-      msg::Report m;
-      while ((rc = reader->take_next_sample(&m, &info)) == ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data) continue;
+        if (m.tick() == tick_) wake_up = woken_ = true;
+      },
+      [&](const fdds::SampleInfo& info) {
+        reject(kTeamTopic, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+      });
+  if (wake_up) cv_.notify_one();
+}
+
+void PoseInbox::takeReports(fdds::DataReader* reader) {
+  wire::takeEach<msg::Report>(
+      reader,
+      [&](msg::Report& m, const fdds::SampleInfo& info) {
+        const auto& writer = info.sample_identity.writer_guid();
+        auto r = validatePoses(m, limits_);
+        if (r == wire::Reason::OK) r = ids_.check(m.robot_id(), writer);
+        if (r != wire::Reason::OK) return reject(kReportTopic, r, writer);
         Sample s;
         s.source = Source::REPORT;
         s.cells = std::move(m.cell_index());
+        std::lock_guard lock(mutex_);
         inbox_.push_back(std::move(s));
-      }
-      faults_.checkTake(rc, "take on escort/report");
-    } else {
-      Sample s;
-      while ((rc = reader->take_next_sample(&s.pose, &info)) == ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data) continue;
+      },
+      [&](const fdds::SampleInfo& info) {
+        reject(kReportTopic, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+      });
+}
+
+void PoseInbox::takePoses(fdds::DataReader* reader) {
+  bool wake_up = false;
+  wire::takeEach<msg::RobotPose>(
+      reader,
+      [&](msg::RobotPose& m, const fdds::SampleInfo& info) {
+        const auto& writer = info.sample_identity.writer_guid();
+        auto r = validatePoses(m, limits_);
+        if (r == wire::Reason::OK) r = ids_.claim(m.robot_id(), writer);  // a live robot's id is its own
+        if (r != wire::Reason::OK) return reject(kPoseTopic, r, writer);
+        Sample s;
+        s.pose = m;
         s.publication = info.publication_handle;
-        if (s.pose.tick() == msg::HELLO_TICK) wake_up = true;
-        inbox_.push_back(s);
-      }
-      faults_.checkTake(rc, "take on escort/pose");
-    }
-    if (wake_up) woken_ = true;
-  }
+        std::lock_guard lock(mutex_);
+        if (m.robot_id() == kConvoyId) convoy_ = writer.guidPrefix;
+        if (m.tick() == msg::HELLO_TICK) wake_up = woken_ = true;
+        inbox_.push_back(std::move(s));
+      },
+      [&](const fdds::SampleInfo& info) {
+        reject(kPoseTopic, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+      });
   if (wake_up) cv_.notify_one();
+}
+
+void PoseInbox::on_data_available(fdds::DataReader* reader) {
+  if (reader == team_reader_)
+    takeTeam(reader);
+  else if (reader == report_reader_)
+    takeReports(reader);
+  else
+    takePoses(reader);
 }
 
 void PoseInbox::on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) {
   PeerWatch::on_liveliness_changed(reader, status);
-  if (status.not_alive_count_change > 0) wake();
+  if (status.not_alive_count_change <= 0) return;
+  ids_.release(eprosima::fastrtps::rtps::iHandle2GUID(status.last_publication_handle));  // its ids are free again
+  wake();
 }
 
 void PoseInbox::on_participant_discovery(fdds::DomainParticipant* participant,
                                          eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
   const bool gone = info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT;
+  if (gone) ids_.release(info.info.m_guid);
   PeerWatch::on_participant_discovery(participant, std::move(info));
   if (gone) wake();
 }
@@ -118,7 +208,13 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
       params_(missionParams(config)),
       opt_(std::move(options)),
       world_(std::move(map), params_),
+      stall_timeout_(config_.getDouble("mission.stall_timeout")),
       known_(world_.map().width(), world_.map().height(), 0) {
+  limits_ = wire::limitsFor(params_, world_.map().width(), world_.map().height());
+  // Lockstep: the team is 1..mission.scouts (a fake hello would hold every tick); free-running
+  // missions take late joiners of any id the schema allows.
+  if (!opt_.rate_hz) limits_.max_robot_id = params_.scouts;
+  watch_.setLimits(limits_);
   participant_ = std::make_unique<wire::Participant>(opt_.domain, "escort-world", &watch_);
   auto& p = *participant_;
   clock_w_ = p.writer(p.topic<msg::ClockPubSubType>(wire::topic::kClock));
@@ -167,15 +263,19 @@ void WorldApp::drainPoses(std::uint64_t tick, std::map<int, RobotState>* got, bo
 
 void WorldApp::drainPlan() {
   if (!plan_r_) return;
-  msg::Plan plan;
-  fdds::SampleInfo info;
-  ReturnCode_t rc;
-  while ((rc = plan_r_->take_next_sample(&plan, &info)) == ReturnCode_t::RETCODE_OK)
-    if (info.valid_data) {
-      plan_.clear();
-      for (const auto& w : plan.path()) plan_.push_back({w.x(), w.y()});
-    }
-  faults_.checkTake(rc, "take on escort/plan");
+  wire::takeEach<msg::Plan>(
+      plan_r_,
+      [&](const msg::Plan& plan, const fdds::SampleInfo& info) {
+        const auto& writer = info.sample_identity.writer_guid();
+        auto r = wire::validate(plan, limits_);
+        if (r == wire::Reason::OK && !watch_.fromConvoy(writer)) r = wire::Reason::WRONG_WRITER;
+        if (r != wire::Reason::OK) return watch_.reject(kPlanTopic, r, writer);
+        plan_.clear();
+        for (const auto& w : plan.path()) plan_.push_back({w.x(), w.y()});
+      },
+      [&](const fdds::SampleInfo& info) {
+        watch_.reject(kPlanTopic, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+      });
 }
 
 void WorldApp::dropDead() {
@@ -219,8 +319,21 @@ void WorldApp::publishClock(std::uint64_t tick, bool finished) {
     msg::Intruders in;
     in.tick(tick);
     in.intruders(c.intruders());
-    faults_.check(intruders_w_->write(&in), "write on escort/intruders");
+    if (!intruders_w_->write(&in)) wire::okOrWarn(ReturnCode_t::RETCODE_ERROR, "write on escort/intruders");
   }
+}
+
+void WorldApp::fillRejected(msg::Status& s) const {
+  if (watch_.rejections().total() == 0) return;  // the common case: no snapshot to build
+  for (const auto& [topic, reasons] : watch_.rejections().snapshot())
+    for (const auto& [reason, count] : reasons) {
+      if (s.rejected().size() >= kMaxRejectionEntries) return;
+      msg::Rejection r;
+      r.topic(topic.substr(0, 32));
+      r.reason(reason.substr(0, 32));
+      r.count(static_cast<unsigned long long>(count));
+      s.rejected().push_back(std::move(r));
+    }
 }
 
 void WorldApp::publishStatus(std::uint64_t tick, msg::MissionPhase phase, const std::string& report) {
@@ -236,7 +349,8 @@ void WorldApp::publishStatus(std::uint64_t tick, msg::MissionPhase phase, const 
   s.convoy_contacts(static_cast<std::uint32_t>(m.convoy_contacts));
   s.scout_contacts(static_cast<std::uint32_t>(m.scout_contacts));
   s.report_json(report);
-  faults_.check(status_w_->write(&s), "write on escort/status");
+  fillRejected(s);
+  if (!status_w_->write(&s)) wire::okOrWarn(ReturnCode_t::RETCODE_ERROR, "write on escort/status");
 }
 
 bool WorldApp::waitForTeam() {
@@ -312,7 +426,8 @@ void WorldApp::startTick() {
 }
 
 void WorldApp::finishMission() {
-  const auto report = app::reportJson(world_.metrics(), config_, params_.seed, params_.scouts);
+  const auto report =
+      app::reportJson(world_.metrics(), config_, params_.seed, params_.scouts, watch_.rejections().snapshot());
   if (!opt_.report_file.empty()) {
     std::ofstream out(opt_.report_file);
     if (!out) throw UsageError("cannot write report " + opt_.report_file);
@@ -394,9 +509,17 @@ bool WorldApp::convoyGone() {
   return true;
 }
 
+bool WorldApp::stalled() {
+  if (convoy_suspect_ || SteadyClock::now() - tick_start_ <= stall_timeout_) return false;  // a dead convoy: its grace
+  std::fprintf(stderr, "escort-world: no team poses of tick %llu for %.1f s: the mission stalled\n",
+               static_cast<unsigned long long>(k_), stall_timeout_.count());
+  return true;
+}
+
 void WorldApp::runFreeRunning() {
   for (; !wire::stopRequested(); ++k_) {
     tick_start_ = SteadyClock::now();
+    watch_.expect(k_);  // the team tick window follows the clock
     publishClock(k_, false);
     std::map<int, RobotState> got;
     if (!collectPoses(k_, got)) {
@@ -423,13 +546,17 @@ void WorldApp::runLockstep() {
       world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));
       return;
     }
+    if (stalled()) {
+      world_.finish(Outcome::STALLED, static_cast<long>(k_));
+      return;
+    }
   }
 }
 
 void WorldApp::publishLastClock(std::uint64_t tick) {
   publishClock(tick, true);
-  faults_.check(clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)),
-                "waiting for the robots to acknowledge the last clock");
+  wire::okOrWarn(clock_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)),
+                 "waiting for the robots to acknowledge the last clock");
 }
 
 int WorldApp::run() {
@@ -455,8 +582,8 @@ int WorldApp::run() {
   mission_s_ = std::chrono::duration<double>(SteadyClock::now() - mission_start).count();
   finishMission();
   publishLastClock(k_ + 1);
-  faults_.check(status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)),
-                "waiting for the monitors to acknowledge the last status");
+  wire::okOrWarn(status_w_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)),
+                 "waiting for the monitors to acknowledge the last status");
   const auto& m = world_.metrics();
   std::printf("%s\n", app::outcomeLine(m).c_str());
   return app::exitCodeOf(m.outcome);

@@ -16,8 +16,8 @@
 #include "escort/core/world.hpp"
 #include "escort/msg/escort.h"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/validate.hpp"
 #include "escort/wire/watch.hpp"
-#include "fault_log.hpp"
 
 namespace escort::world {
 
@@ -42,10 +42,12 @@ struct WorldOptions {
 /// takes the samples in Fast DDS's receive thread and wakes the main thread once per tick, when the
 /// team poses of the expected tick came (or a hello, or a death), not once per sample: a wake-up
 /// costs system calls and context switches. Also the world's PeerWatch.
+///
+/// Every sample is validated where it enters (issue 14): team poses only from the convoy that said
+/// hello (its participant), a robot id bound to the participant that claimed it first while it
+/// lives, the convoy no faster than v_convoy; rejections are counted and logged once per writer.
 class PoseInbox : public wire::PeerWatch {
  public:
-  /// @brief A listener that reports failed takes to @p faults.
-  explicit PoseInbox(FaultLog& faults) : faults_(faults) {}
   enum class Source { POSE, TEAM, REPORT };
   struct Sample {
     Source source = Source::POSE;
@@ -67,6 +69,13 @@ class PoseInbox : public wire::PeerWatch {
   void wait(double seconds);
   /// @brief Wakes the waiting thread.
   void wake();
+  /// @brief What samples are validated against; call before any reader exists.
+  void setLimits(const wire::Limits& limits);
+  /// @brief True when @p writer belongs to the convoy's participant (the one whose hello was taken).
+  bool fromConvoy(const eprosima::fastrtps::rtps::GUID_t& writer);
+  /// @brief Counts a rejected sample of @p topic; logs it the first time for this writer and reason.
+  void reject(const std::string& topic, wire::Reason reason, const eprosima::fastrtps::rtps::GUID_t& writer);
+  const wire::Rejections& rejections() const { return rejections_; }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
@@ -75,14 +84,28 @@ class PoseInbox : public wire::PeerWatch {
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
 
  private:
-  FaultLog& faults_;
+  void takeTeam(eprosima::fastdds::dds::DataReader* reader);
+  void takeReports(eprosima::fastdds::dds::DataReader* reader);
+  void takePoses(eprosima::fastdds::dds::DataReader* reader);
+  /// @brief Under mutex_: why team poses @p m from @p writer are not the convoy's, or OK.
+  wire::Reason checkTeam(const msg::TeamPoses& m, const eprosima::fastrtps::rtps::GUID_t& writer);
+
+  wire::Limits limits_;
+  wire::IdentityTable ids_;
+  wire::Rejections rejections_;
   std::mutex mutex_;
+  std::optional<eprosima::fastrtps::rtps::GuidPrefix_t> convoy_;  // the convoy's participant
+  std::optional<wire::SpeedGate> convoy_gate_;
+  wire::TickWindow team_window_{1000, 1};
   std::condition_variable cv_;
   std::vector<Sample> inbox_;
   std::uint64_t tick_ = msg::HELLO_TICK;
   bool woken_ = false;
   eprosima::fastdds::dds::DataReader *team_reader_ = nullptr, *report_reader_ = nullptr;
 };
+
+/// @brief Entries of Status.rejected (its IDL bound).
+inline constexpr std::size_t kMaxRejectionEntries = 32;
 
 class WorldApp {
  public:
@@ -100,6 +123,9 @@ class WorldApp {
   /// @brief True (and logged) once the convoy's liveliness has been lost for longer than
   /// wire::timing::kConvoyGrace.
   bool convoyGone();
+  /// @brief True (and logged) when the team poses of the current tick have not come for
+  /// mission.stall_timeout seconds while the convoy seems alive.
+  bool stalled();
   bool waitForTeam();
   bool collectPoses(std::uint64_t tick, std::map<int, RobotState>& got);
   /// @brief Lockstep: takes what came; true when the team poses of @p tick were among it (then
@@ -114,6 +140,8 @@ class WorldApp {
   void drainPlan();
   void publishClock(std::uint64_t tick, bool finished);
   void publishStatus(std::uint64_t tick, msg::MissionPhase phase, const std::string& report = "");
+  /// @brief The rejection counters into @p s (at most the IDL bound of entries).
+  void fillRejected(msg::Status& s) const;
   void dropDead();
   void finishMission();
   void writeStats() const;
@@ -127,8 +155,9 @@ class WorldApp {
   MissionParams params_;
   WorldOptions opt_;
   World world_;
-  FaultLog faults_;
-  PoseInbox watch_{faults_};
+  wire::Limits limits_;
+  std::chrono::duration<double> stall_timeout_;  // mission.stall_timeout
+  PoseInbox watch_;
   std::unique_ptr<wire::Participant> participant_;
   eprosima::fastdds::dds::DataWriter *clock_w_ = nullptr, *terrain_w_ = nullptr, *intruders_w_ = nullptr,
                                      *status_w_ = nullptr;

@@ -1,8 +1,10 @@
 #include "escort/app/outcome.hpp"
 
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <type_traits>
 
 #include "escort/app/cli.hpp"
 
@@ -18,18 +20,28 @@ std::string outcomeLine(const MissionMetrics& m) {
   return line;
 }
 
+namespace {
+// A NaN is written as null (nlohmann): read it back as NaN (or 0 for a count), never throw on it.
+template <class T>
+T numberAt(const nlohmann::json& j, const char* key) {
+  const auto& v = j.at(key);
+  if (v.is_null()) return std::is_floating_point_v<T> ? std::numeric_limits<T>::quiet_NaN() : T{};
+  return v.get<T>();
+}
+}  // namespace
+
 MissionMetrics reportSummary(const std::string& report_json) {
   MissionMetrics m;
   try {
     const auto j = nlohmann::json::parse(report_json);
     m.outcome = outcomeNamed(j.at("outcome").get<std::string>());
-    m.ticks = j.at("ticks").get<long>();
-    m.convoy_path_length = j.at("convoy_path_length").get<double>();
-    m.street_deviations = j.at("street_deviations").get<long>();
-    m.convoy_exposure = j.at("convoy_exposure").get<long>();
-    m.convoy_contacts = j.at("convoy_contacts").get<long>();
-    m.scout_exposure = j.at("scout_exposure").get<long>();
-    m.scout_contacts = j.at("scout_contacts").get<long>();
+    m.ticks = numberAt<long>(j, "ticks");
+    m.convoy_path_length = numberAt<double>(j, "convoy_path_length");
+    m.street_deviations = numberAt<long>(j, "street_deviations");
+    m.convoy_exposure = numberAt<long>(j, "convoy_exposure");
+    m.convoy_contacts = numberAt<long>(j, "convoy_contacts");
+    m.scout_exposure = numberAt<long>(j, "scout_exposure");
+    m.scout_contacts = numberAt<long>(j, "scout_contacts");
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("not a mission report: ") + e.what());
   }
@@ -37,7 +49,7 @@ MissionMetrics reportSummary(const std::string& report_json) {
 }
 
 Outcome outcomeNamed(const std::string& name) {
-  for (auto o : {Outcome::RUNNING, Outcome::GOAL_REACHED, Outcome::TIMEOUT, Outcome::CONVOY_LOST})
+  for (auto o : {Outcome::RUNNING, Outcome::GOAL_REACHED, Outcome::TIMEOUT, Outcome::CONVOY_LOST, Outcome::STALLED})
     if (name == toString(o)) return o;
   throw std::runtime_error("unknown mission outcome \"" + name + "\"");
 }

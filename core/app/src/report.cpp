@@ -7,7 +7,8 @@
 
 namespace escort::app {
 
-std::string reportJson(const MissionMetrics& m, const Config& config, std::uint64_t seed, int scouts) {
+std::string reportJson(const MissionMetrics& m, const Config& config, std::uint64_t seed, int scouts,
+                       const RejectionCounts& rejected) {
   nlohmann::ordered_json j;
   j["outcome"] = toString(m.outcome);
   j["ticks"] = m.ticks;
@@ -32,6 +33,9 @@ std::string reportJson(const MissionMetrics& m, const Config& config, std::uint6
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(m.trajectory_digest));
   j["trajectory_digest"] = hex;
   j["config"] = nlohmann::ordered_json::parse(configJson(config));
+  auto& rj = j["rejected"] = nlohmann::ordered_json::object();
+  for (const auto& [topic, reasons] : rejected)
+    for (const auto& [reason, count] : reasons) rj[topic][reason] = count;
   return j.dump(2);
 }
 

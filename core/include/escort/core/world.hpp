@@ -20,9 +20,9 @@ namespace escort {
 /// @brief How long the convoy may stand without a plan before it is declared lost, ticks.
 inline constexpr long kConvoyLostTicks = 100;
 
-/// @brief How a mission ended.
-enum class Outcome { RUNNING, GOAL_REACHED, TIMEOUT, CONVOY_LOST };
-/// @brief "running", "goal_reached", "timeout", "convoy_lost".
+/// @brief How a mission ended. STALLED: a lockstep world got no team sample for mission.stall_timeout.
+enum class Outcome { RUNNING, GOAL_REACHED, TIMEOUT, CONVOY_LOST, STALLED };
+/// @brief "running", "goal_reached", "timeout", "convoy_lost", "stalled".
 const char* toString(Outcome o);
 
 /// @brief Formation quality over the ticks scored.

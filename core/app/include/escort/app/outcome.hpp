@@ -13,7 +13,8 @@ namespace escort::app {
 std::string outcomeLine(const MissionMetrics& m);
 
 /// @brief The metrics outcomeLine() prints, read from a report written by reportJson() (the
-/// per-scout figures, the formation and the digest are left at their defaults).
+/// per-scout figures, the formation and the digest are left at their defaults); a null number (a
+/// NaN written as JSON) is read as NaN, or 0 for a count.
 /// @throws std::runtime_error when @p report_json is not such a report.
 MissionMetrics reportSummary(const std::string& report_json);
 
