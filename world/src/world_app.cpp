@@ -482,6 +482,7 @@ bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got)
   for (const auto& [id, s] : current_)
     if (id != kConvoyId) scouts.push_back(s), reporters_.push_back(id);
   trajectory_.push_back(convoy.pose);
+  drainPlan();  // every tick (picture only): a forged plan is seen and counted, not overwritten unseen
   world_.score(static_cast<long>(k), convoy, scouts);
   const auto outcome = world_.judge(static_cast<long>(k), convoy);
   const auto now = SteadyClock::now();
