@@ -64,23 +64,6 @@ namespace {
 const std::string kTeamTopic = wire::topic::kTeam, kPoseTopic = wire::topic::kPose, kReportTopic = wire::topic::kReport,
                   kPlanTopic = wire::topic::kPlan;
 
-void wrapHeading(msg::RobotPose& p) { p.heading(std::remainder(p.heading(), 2 * M_PI)); }
-void wrapHeading(msg::Report& m) { wrapHeading(m.pose()); }
-void wrapHeading(msg::TeamPoses& m) {
-  for (auto& p : m.poses()) wrapHeading(p);
-}
-
-// wire::validate bounds |heading| by 2 pi, but a scout's first heading (initialScoutPose) reaches
-// 3 pi: such a pose is judged by its heading wrapped, and used as it came (the digest depends on it).
-template <class M>
-wire::Reason validatePoses(const M& m, const wire::Limits& l) {
-  const auto r = wire::validate(m, l);
-  if (r != wire::Reason::BAD_VALUE) return r;
-  M wrapped = m;  // a copy on this rare path only
-  wrapHeading(wrapped);
-  return wire::validate(wrapped, l);
-}
-
 std::string guidText(const eprosima::fastrtps::rtps::GUID_t& g) {
   std::ostringstream out;
   out << g;
@@ -105,7 +88,7 @@ void PoseInbox::reject(const std::string& topic, wire::Reason reason, const epro
 }
 
 wire::Reason PoseInbox::checkTeam(const msg::TeamPoses& m, const eprosima::fastrtps::rtps::GUID_t& writer) {
-  if (auto r = validatePoses(m, limits_); r != wire::Reason::OK) return r;
+  if (auto r = wire::validate(m, limits_); r != wire::Reason::OK) return r;
   if (!convoy_ || *convoy_ != writer.guidPrefix) return wire::Reason::WRONG_WRITER;
   if (auto r = team_window_.check(m.tick()); r != wire::Reason::OK) return r;
   return convoy_gate_->check(m.poses().front());  // a convoy at the goal in one jump is forged
@@ -142,7 +125,7 @@ void PoseInbox::takeReports(fdds::DataReader* reader) {
       reader,
       [&](msg::Report& m, const fdds::SampleInfo& info) {
         const auto& writer = info.sample_identity.writer_guid();
-        auto r = validatePoses(m, limits_);
+        auto r = wire::validate(m, limits_);
         if (r == wire::Reason::OK) r = ids_.check(m.robot_id(), writer);
         if (r != wire::Reason::OK) return reject(kReportTopic, r, writer);
         Sample s;
@@ -162,7 +145,7 @@ void PoseInbox::takePoses(fdds::DataReader* reader) {
       reader,
       [&](msg::RobotPose& m, const fdds::SampleInfo& info) {
         const auto& writer = info.sample_identity.writer_guid();
-        auto r = validatePoses(m, limits_);
+        auto r = wire::validate(m, limits_);
         if (r == wire::Reason::OK) r = ids_.claim(m.robot_id(), writer);  // a live robot's id is its own
         if (r != wire::Reason::OK) return reject(kPoseTopic, r, writer);
         Sample s;

@@ -10,6 +10,10 @@ namespace escort::wire {
 
 namespace {
 
+// Headings are not wrapped on the wire (a scout starts at up to 3 pi): bound them only where a
+// double loses the precision trigonometry needs.
+constexpr double kMaxHeading = 1e6;
+
 struct Range {
   double min, max;
 };
@@ -134,7 +138,7 @@ Reason validate(const msg::RobotPose& m, const Limits& l) {
   if (m.tick() != msg::HELLO_TICK && !tickOk(m.tick(), l)) return Reason::TICK_WINDOW;
   if (!finite({m.x(), m.y(), m.heading(), m.v(), m.omega()})) return Reason::NON_FINITE;
   if (!insideMap(m.x(), m.y(), l)) return Reason::OUT_OF_MAP;
-  if (std::abs(m.heading()) > 2 * M_PI) return Reason::BAD_VALUE;  // the core wraps to (-pi, pi]
+  if (std::abs(m.heading()) > kMaxHeading) return Reason::BAD_VALUE;
   const double v_max = m.robot_id() == kConvoyId ? l.v_convoy : l.v_scout;
   if (std::abs(m.v()) > v_max + l.slack || std::abs(m.omega()) > std::max(l.omega_max, 0.0) + l.slack)
     return Reason::TOO_FAST;
@@ -147,7 +151,7 @@ Reason validate(const msg::IntruderState& m, const Limits& l) {
   if (m.target() < -1 || m.target() > l.max_robot_id) return Reason::BAD_ID;
   if (!finite({m.x(), m.y(), m.heading()})) return Reason::NON_FINITE;
   if (!insideMap(m.x(), m.y(), l)) return Reason::OUT_OF_MAP;
-  if (std::abs(m.heading()) > 2 * M_PI) return Reason::BAD_VALUE;
+  if (std::abs(m.heading()) > kMaxHeading) return Reason::BAD_VALUE;
   return Reason::OK;
 }
 
