@@ -5,6 +5,8 @@
 #include "escort/app/cli.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/convert.hpp"
+#include "escort/wire/take.hpp"
+#include "escort/wire/validate.hpp"
 
 namespace escort::robots {
 
@@ -12,7 +14,7 @@ namespace fdds = eprosima::fastdds::dds;
 using SteadyClock = std::chrono::steady_clock;
 
 ConvoyApp::ConvoyApp(const MissionParams& params, ConvoyOptions options)
-    : params_(params), opt_(options), link_(opt_.domain, kConvoyId, opt_.wait_s, false) {
+    : params_(params), opt_(options), link_(opt_.domain, kConvoyId, opt_.wait_s, false, opt_.clock_timeout_s) {
   auto& p = link_.participant();
   // The report reader comes first, so that the scouts' report writers have matched it when the
   // world starts the mission (reports are volatile). Until open() it leaves samples in the reader.
@@ -41,9 +43,11 @@ int ConvoyApp::run() {
     start();
     openDeliveries();
     mainLoop();
+    link_.printRejections();
     return app::kExitOk;
   } catch (const WorldLost& e) {
     std::fprintf(stderr, "escort-convoy: %s\n", e.what());
+    link_.printRejections();
     return app::kExitFailure;
   }
 }
@@ -56,7 +60,7 @@ void ConvoyApp::stop() {
 bool ConvoyApp::stopping() const { return stop_ || wire::stopRequested(); }
 
 void ConvoyApp::start() {
-  map_ = link_.waitTerrain();
+  map_ = link_.waitTerrain(params_);
   brain_ = std::make_unique<ConvoyBrain>(map_, params_);
   state_ = {kConvoyId, brain_->pose(), Behaviour::NONE};
   // Hello once the world hears the convoy's team poses and the expected scouts' report writers
@@ -99,6 +103,11 @@ bool ConvoyApp::onClock(const msg::Clock& clock) {
     return finished_ = true;
   }
   if (last_tick_ != msg::HELLO_TICK && clock.tick() <= last_tick_) return false;
+  // Reports outside the tick window of this clock are rejected and dropped: the inbox stays bounded.
+  team_.advance(clock.tick());
+  const auto k = clock.tick();
+  inbox_.purge(k > TeamListener::kReportsBehind ? k - TeamListener::kReportsBehind : 0,
+               k + TeamListener::kReportsAhead);
   if (!RobotLink::inRoster(clock, kConvoyId)) {
     link_.hello(state_);
     return false;
@@ -228,13 +237,19 @@ void ConvoyApp::prepare(std::uint64_t k, const std::vector<int>& scouts) {
 
 std::optional<CostWeights> ConvoyApp::takeWeights(std::uint64_t k) {
   std::optional<CostWeights> weights;
-  takeEach<msg::Params>(params_r_, [&](msg::Params& pm, const fdds::SampleInfo&) {
-    if (pm.revision() <= params_revision_) return;
-    params_revision_ = pm.revision();
+  const auto use = [&](msg::Params& pm, const fdds::SampleInfo& info) {
+    if (pm.revision() <= revisions_.last()) return;  // its own echo, or an older revision
+    const auto& writer = info.sample_identity.writer_guid();
+    auto r = wire::validate(pm);
+    if (r == wire::Reason::OK) r = revisions_.accept(pm.revision());  // a huge revision cannot lock anyone out
+    if (r != wire::Reason::OK) return link_.reject(wire::topic::kParams, r, writer);
     weights = wire::fromMsg(pm);
     publish(params_w_, &pm);
     std::fprintf(stderr, "escort-convoy: new weights (revision %llu) at tick %llu\n",
                  static_cast<unsigned long long>(pm.revision()), static_cast<unsigned long long>(k));
+  };
+  wire::takeEach<msg::Params>(params_r_, use, [&](const fdds::SampleInfo& info) {
+    link_.reject(wire::topic::kParams, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
   });
   return weights;
 }

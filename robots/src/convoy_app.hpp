@@ -25,8 +25,9 @@ namespace escort::robots {
 /// @brief Options of escort-convoy beyond the mission's parameters.
 struct ConvoyOptions {
   int domain = 0;
-  double wait_s = 30;        ///< seconds to wait for the world
-  double report_wait_s = 5;  ///< seconds to wait for a scout's reports of a tick
+  double wait_s = 30;           ///< seconds to wait for the world
+  double report_wait_s = 5;     ///< seconds to wait for a scout's reports of a tick
+  double clock_timeout_s = 10;  ///< mission.clock_timeout: seconds without a clock before giving up
 };
 
 /// @brief The convoy's process. Tick k follows DESIGN.md's lockstep: the convoy acts on tick k once
@@ -46,7 +47,8 @@ class ConvoyApp {
   ConvoyApp& operator=(const ConvoyApp&) = delete;
 
   /// @brief Runs the convoy until the mission finishes, a stop signal or stop(). Returns the exit
-  /// code (kExitFailure when the world was lost). @throws Error when DDS fails.
+  /// code (kExitFailure when the world was lost or stopped ticking, or when the last clock put the
+  /// convoy short of the goal). @throws Error when DDS fails.
   int run();
   /// @brief Asks run() to return (from any thread, not from a signal handler).
   void stop();
@@ -103,10 +105,12 @@ class ConvoyApp {
   std::optional<msg::Clock> pending_;     // the clock the convoy has not acted on yet
   std::chrono::steady_clock::time_point pending_since_;
   std::optional<TeamTick> relay_;  // the team poses not relayed yet
-  std::uint64_t last_tick_ = msg::HELLO_TICK, params_revision_ = 0;
+  std::uint64_t last_tick_ = msg::HELLO_TICK;
+  wire::RevisionGate revisions_;  // escort/params: the last revision taken
   std::chrono::steady_clock::time_point last_plan_time_{};
   PlanStatus last_plan_status_ = PlanStatus::NO_PATH;
   bool finished_ = false;
+  bool short_of_goal_ = false;  // the last clock put the convoy farther than goal_tolerance from the goal
 };
 
 }  // namespace escort::robots

@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
     app.add_option("--report-wait", opt.report_wait_s, "seconds to wait for a scout's reports of a tick")
         ->capture_default_str();
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
-    const auto params = escort::missionParams(cfg.load());
+    const auto config = cfg.load();
+    const auto params = escort::missionParams(config);
+    opt.clock_timeout_s = config.getDouble("mission.clock_timeout");
     escort::wire::installStopSignals();
     opt.domain = escort::wire::resolveDomain(domain);
     escort::robots::ConvoyApp convoy(params, opt);

@@ -30,4 +30,8 @@ std::vector<ScoutReport> ReportInbox::take(const std::vector<int>& ids, std::uin
   return out;
 }
 
+void ReportInbox::purge(std::uint64_t lo, std::uint64_t hi) {
+  std::erase_if(inbox_, [&](const auto& e) { return e.first.second < lo || e.first.second > hi; });
+}
+
 }  // namespace escort::robots

@@ -22,6 +22,10 @@ class ReportInbox {
   /// @brief Takes the reports of @p ids at @p tick (those that came), or with @p everything every
   /// report held, and drops the other reports of any tick <= @p tick. Sorted by (tick, scout).
   std::vector<ScoutReport> take(const std::vector<int>& ids, std::uint64_t tick, bool everything);
+  /// @brief Drops the reports of ticks outside [@p lo, @p hi] (the tick window): a flood of
+  /// future ticks cannot grow the inbox.
+  void purge(std::uint64_t lo, std::uint64_t hi);
+  std::size_t size() const { return inbox_.size(); }
 
  private:
   struct Slot {

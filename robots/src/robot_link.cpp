@@ -1,12 +1,15 @@
 #include "robot_link.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <sstream>
 #include <thread>
 
 #include "escort/msg/escortPubSubTypes.h"
+#include "escort/wire/take.hpp"
 #include "escort/wire/timing.hpp"
 #include "escort/wire/watch.hpp"
 
@@ -15,7 +18,8 @@ namespace escort::robots {
 namespace fdds = eprosima::fastdds::dds;
 using SteadyClock = std::chrono::steady_clock;
 
-RobotLink::RobotLink(int domain, int robot_id, double wait_s, bool reports) : id_(robot_id), wait_s_(wait_s) {
+RobotLink::RobotLink(int domain, int robot_id, double wait_s, bool reports, double clock_timeout_s)
+    : id_(robot_id), me_(wire::robotParticipantName(robot_id)), wait_s_(wait_s), clock_timeout_s_(clock_timeout_s) {
   participant_ = std::make_unique<wire::Participant>(domain, wire::robotParticipantName(robot_id));
   auto& p = *participant_;
   terrain_r_ = p.reader(p.topic<msg::TerrainTilePubSubType>(wire::topic::kTerrain));
@@ -38,8 +42,7 @@ void RobotLink::stopClock() {
   }
   // The handler is gone already, so a listener left attached loses nothing: say so, once.
   if (clock_attached_ && clock_r_->set_listener(nullptr) != ReturnCode_t::RETCODE_OK)
-    std::fprintf(stderr, "%s: DDS: detaching the listener of escort/clock failed\n",
-                 wire::robotParticipantName(id_).c_str());
+    std::fprintf(stderr, "%s: DDS: detaching the listener of escort/clock failed\n", me_.c_str());
   clock_attached_ = false;
 }
 
@@ -57,19 +60,46 @@ void RobotLink::fail(std::exception_ptr error) {
 }
 
 void RobotLink::drainClock() {
-  try {
-    takeEach<msg::Clock>(clock_r_, [this](const msg::Clock& c, const fdds::SampleInfo&) { deliverClock(c); });
-  } catch (...) {  // a failed take: the clock is lost (nothing may escape into Fast DDS)
-    std::lock_guard<std::mutex> held(mutex_);
-    fail(std::current_exception());
-  }
+  wire::takeEach<msg::Clock>(
+      clock_r_, [this](msg::Clock& c, const fdds::SampleInfo& info) { deliverClock(c, info); },
+      [this](const fdds::SampleInfo& info) {
+        reject(wire::topic::kClock, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+      });
 }
 
-void RobotLink::deliverClock(const msg::Clock& c) {
+bool wrapHelloHeading(msg::RobotPose& p) {
+  if (!(std::abs(p.heading()) > 2 * M_PI && std::abs(p.heading()) <= 4 * M_PI)) return false;
+  p.heading(wrapAngle(p.heading()));
+  return true;
+}
+
+wire::Reason RobotLink::checkClock(msg::Clock& c, const eprosima::fastrtps::rtps::GUID_t& writer) {
+  auto r = wire::validate(c, limits_);
+  if (r == wire::Reason::BAD_VALUE) {  // rare: a hello's unwrapped heading (tick 0, a join), wrapped and checked again
+    bool wrapped = false;
+    for (auto& p : c.poses()) wrapped = wrapHelloHeading(p) || wrapped;
+    if (wrapped) r = wire::validate(c, limits_);
+  }
+  if (r != wire::Reason::OK) return r;
+  if (world_ && *world_ != writer.guidPrefix) return wire::Reason::WRONG_WRITER;
+  if (r = clock_window_.check(c.tick()); r != wire::Reason::OK) return r;
+  if (!world_) world_ = writer.guidPrefix;  // the world this robot joined: no other clock from now on
+  clock_window_.advance(c.tick());
+  last_clock_ = SteadyClock::now().time_since_epoch().count();
+  return wire::Reason::OK;
+}
+
+void RobotLink::deliverClock(msg::Clock& c, const fdds::SampleInfo& info) {
   bool wake = false;
   {
     std::lock_guard<std::mutex> held(mutex_);
     if (!clock_handler_ || handler_error_) return;
+    const auto& writer = info.sample_identity.writer_guid();
+    if (auto r = checkClock(c, writer); r != wire::Reason::OK) {
+      // The world ticks (or something does): from now on clock_timeout_s without a valid clock ends the robot.
+      if (last_clock_ == 0) last_clock_ = SteadyClock::now().time_since_epoch().count();
+      return reject(wire::topic::kClock, r, writer);
+    }
     try {
       wake = clock_handler_(c);
     } catch (...) {
@@ -78,6 +108,23 @@ void RobotLink::deliverClock(const msg::Clock& c) {
     }
   }
   if (wake) event_.notify_all();
+}
+
+void RobotLink::reject(const char* topic, wire::Reason reason, const eprosima::fastrtps::rtps::GUID_t& writer) {
+  if (!rejections_.note(topic, reason, writer)) return;
+  std::ostringstream guid;
+  guid << writer;
+  std::fprintf(stderr, "%s: rejected %s sample from %s: %s\n", me_.c_str(), topic, guid.str().c_str(),
+               wire::toString(reason));
+}
+
+void RobotLink::printRejections() const {
+  if (rejections_.total() == 0) return;
+  std::string counts;
+  for (const auto& [topic, reasons] : rejections_.snapshot())
+    for (const auto& [reason, n] : reasons)
+      counts += (counts.empty() ? "" : ", ") + topic + " " + reason + " " + std::to_string(n);
+  std::fprintf(stderr, "%s: rejected samples: %s\n", me_.c_str(), counts.c_str());
 }
 
 void RobotLink::waitEvent(std::unique_lock<std::mutex>& held, double seconds) {
@@ -100,6 +147,7 @@ void RobotLink::checkWorld() {
   fdds::SubscriptionMatchedStatus st;
   wire::check(clock_r_->get_subscription_matched_status(st), "reading the matched status of escort/clock");
   const auto now = SteadyClock::now();
+  checkClockTimeout(now);
   if (st.current_count > 0) {
     world_seen_ = true;
     unmatched_ = false;
@@ -116,14 +164,37 @@ void RobotLink::checkWorld() {
     throw WorldLost("the world has gone (its clock writer disappeared); stopping");
 }
 
-TerrainMap RobotLink::waitTerrain() {
+void RobotLink::checkClockTimeout(SteadyClock::time_point now) const {
+  const SteadyTicks last = last_clock_;
+  if (last == 0 ||
+      now - SteadyClock::time_point(SteadyClock::duration(last)) <= std::chrono::duration<double>(clock_timeout_s_))
+    return;
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%g", clock_timeout_s_);
+  throw WorldLost(std::string("no clock from the world for ") + seconds +
+                  " s (mission.clock_timeout): the world stopped ticking; stopping");
+}
+
+TerrainMap RobotLink::waitTerrain(const MissionParams& params) {
   wire::TerrainAssembler assembler;
+  const auto use = [&](const msg::TerrainTile& t, const fdds::SampleInfo& info) {
+    if (auto r = wire::validate(t); r != wire::Reason::OK)  // before the assembler: no wrap, no huge map
+      return reject(wire::topic::kTerrain, r, info.sample_identity.writer_guid());
+    assembler.add(t);
+  };
+  const auto bad = [&](const fdds::SampleInfo& info) {
+    reject(wire::topic::kTerrain, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+  };
   while (!wire::stopRequested()) {
     keepAlive();
     if (terrain_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000)))
-      takeEach<msg::TerrainTile>(terrain_r_,
-                                 [&](const msg::TerrainTile& t, const fdds::SampleInfo&) { assembler.add(t); });
-    if (assembler.complete()) return assembler.map();
+      wire::takeEach<msg::TerrainTile>(terrain_r_, use, bad);
+    if (assembler.complete()) {
+      auto map = assembler.map();
+      limits_ = wire::limitsFor(params, map.width(), map.height());
+      clock_window_ = wire::TickWindow(0, limits_.max_tick, limits_.max_tick);
+      return map;
+    }
     if (SteadyClock::now() - started_ > std::chrono::duration<double>(wait_s_))
       throw WorldLost("no terrain from escort-world on domain " + std::to_string(participant_->domain()) + " after " +
                       std::to_string(static_cast<int>(wait_s_)) + " s (" + std::to_string(assembler.tiles()) + " of " +

@@ -3,7 +3,9 @@
 /// @brief What every robot process shares: its participant, the terrain it assembles from the
 /// world's tiles, the clock it steps on, its report writer (pose, patch and sightings of every tick),
 /// its pose writer (hello, liveliness: the latest pose every 250 ms), and the watch on the world (a
-/// dead world makes the robot stop with a clear message).
+/// dead world, or one that stops ticking, makes the robot stop with a clear message). Every sample
+/// it takes is validated first (issue 14): a rejected one is counted and logged once per writer.
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -22,10 +24,14 @@
 #include "escort/msg/escort.h"
 #include "escort/wire/convert.hpp"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/validate.hpp"
 
 namespace escort::robots {
 
-/// @brief The world went away (its clock writer unmatched for a few seconds, or never came).
+using SteadyTicks = std::chrono::steady_clock::rep;
+
+/// @brief The world went away (its clock writer unmatched for a few seconds, or never came, or no
+/// clock came for mission.clock_timeout seconds).
 class WorldLost : public Error {
  public:
   using Error::Error;
@@ -35,31 +41,32 @@ class WorldLost : public Error {
 /// sample is lost).
 void publish(eprosima::fastdds::dds::DataWriter* writer, void* sample);
 
-/// @brief Takes every sample waiting in @p reader and calls @p use(sample, info) on each valid one.
-/// @throws Error naming the topic when a take fails for another reason than no data left.
-template <typename Sample, typename Use>
-void takeEach(eprosima::fastdds::dds::DataReader* reader, Use&& use) {
-  Sample sample;
-  eprosima::fastdds::dds::SampleInfo info;
-  auto rc = reader->take_next_sample(&sample, &info);
-  for (; rc == ReturnCode_t::RETCODE_OK; rc = reader->take_next_sample(&sample, &info))
-    if (info.valid_data) use(sample, info);
-  if (rc != ReturnCode_t::RETCODE_NO_DATA) wire::check(rc, "take on " + reader->get_topicdescription()->get_name());
-}
+/// @brief core's initialScoutPose leaves a hello's heading unwrapped (up to 3 pi), which validate()
+/// rejects beyond 2 pi: wraps a heading of 2..4 pi in magnitude in @p p; true if it did.
+bool wrapHelloHeading(msg::RobotPose& p);
 
 /// @brief One robot's link to the mission (see the file's brief).
 class RobotLink {
  public:
-  /// @brief Joins @p domain as robot @p robot_id; waits at most @p wait_s for the world. With
-  /// @p reports, the robot writes escort/report (the scouts).
-  RobotLink(int domain, int robot_id, double wait_s, bool reports);
+  /// @brief Joins @p domain as robot @p robot_id; waits at most @p wait_s for the world, and at
+  /// most @p clock_timeout_s between two clocks once the first came. With @p reports, the robot
+  /// writes escort/report (the scouts).
+  RobotLink(int domain, int robot_id, double wait_s, bool reports, double clock_timeout_s);
   ~RobotLink();
 
   wire::Participant& participant() { return *participant_; }
   int id() const { return id_; }
 
-  /// @brief Assembles the terrain from escort/terrain. @throws WorldLost after wait_s.
-  TerrainMap waitTerrain();
+  /// @brief Assembles the terrain from escort/terrain (tiles validated before they are used), and
+  /// sets limits() for a mission of @p params on it. @throws WorldLost after wait_s.
+  TerrainMap waitTerrain(const MissionParams& params);
+  /// @brief What samples are validated against (after waitTerrain()).
+  const wire::Limits& limits() const { return limits_; }
+  /// @brief Counts a sample of @p topic from @p writer rejected for @p reason, and logs the first
+  /// one of each writer and reason (any thread).
+  void reject(const char* topic, wire::Reason reason, const eprosima::fastrtps::rtps::GUID_t& writer);
+  /// @brief Prints the rejection counts, if any (at exit).
+  void printRejections() const;
   /// @brief From now on, every clock sample is handed to @p handler as it arrives, in Fast DDS's
   /// receive thread (the samples already there first, in this thread): acting there saves a thread
   /// hand-off per tick. The handler runs under lock() and must not block; what it throws is rethrown
@@ -98,7 +105,8 @@ class RobotLink {
   /// old: the MANUAL_BY_TOPIC liveliness and the DEADLINE of the pose topic, and the robot's pose for
   /// monitors and for a world that starts late. @throws Error when the write or the assertion fails.
   void keepAlive();
-  /// @brief @throws WorldLost when the world has gone. Never call it under lock(): it reads the
+  /// @brief @throws WorldLost when the world has gone, or sent no clock for clock_timeout_s since
+  /// the last one. Never call it under lock(): it reads the
   /// clock reader's status, whose lock Fast DDS holds while the clock handler runs. @throws Error
   /// when that status cannot be read.
   void checkWorld();
@@ -109,7 +117,12 @@ class RobotLink {
 
  private:
   void drainClock();
-  void deliverClock(const msg::Clock& c);
+  void checkClockTimeout(std::chrono::steady_clock::time_point now) const;
+  void deliverClock(msg::Clock& c, const eprosima::fastdds::dds::SampleInfo& info);
+  /// @brief Under the lock: OK when @p c may be acted on (valid, from the world the robot joined,
+  /// within the tick window); binds the world on the first one.
+  /// Wraps a hello's heading in @p c if that is all that made it invalid.
+  wire::Reason checkClock(msg::Clock& c, const eprosima::fastrtps::rtps::GUID_t& writer);
 
   class ClockListener : public eprosima::fastdds::dds::DataReaderListener {
    public:
@@ -121,7 +134,15 @@ class RobotLink {
   };
 
   int id_;
-  double wait_s_;
+  std::string me_;  // the program's name in messages
+  double wait_s_, clock_timeout_s_;
+  wire::Limits limits_;
+  wire::Rejections rejections_;
+  std::optional<eprosima::fastrtps::rtps::GuidPrefix_t> world_;  // the participant of the first valid clock
+  // No clock in the past (the robot skips those anyway); the future bounded by the mission's last tick
+  // only: a robot that stalled (SIGSTOP) misses clocks, so even in lockstep a gap is legitimate.
+  wire::TickWindow clock_window_{0, wire::Limits{}.max_tick};
+  std::atomic<SteadyTicks> last_clock_{0};  // steady_clock ticks of the last accepted clock; 0: none yet
   std::function<bool(const msg::Clock&)> clock_handler_;
   bool clock_attached_ = false;  // the clock listener is set on the clock reader
   std::exception_ptr handler_error_;

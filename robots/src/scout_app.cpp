@@ -12,7 +12,7 @@ ScoutApp::ScoutApp(const MissionParams& params, ScoutOptions options)
     : params_(params),
       opt_(options),
       me_("escort-scout-" + std::to_string(opt_.id)),
-      link_(opt_.domain, opt_.id, opt_.wait_s, true) {}
+      link_(opt_.domain, opt_.id, opt_.wait_s, true, opt_.clock_timeout_s) {}
 
 ScoutApp::~ScoutApp() { link_.stopClock(); }
 
@@ -21,9 +21,11 @@ int ScoutApp::run() {
     start();
     link_.onClock([this](const msg::Clock& clock) { return onClock(clock); });
     mainLoop();
+    link_.printRejections();
     return app::kExitOk;
   } catch (const WorldLost& e) {
     std::fprintf(stderr, "%s: %s\n", me_.c_str(), e.what());
+    link_.printRejections();
     return app::kExitFailure;
   }
 }
@@ -37,7 +39,7 @@ bool ScoutApp::stopping() const { return stop_ || wire::stopRequested(); }
 
 void ScoutApp::start() {
   const int id = opt_.id;
-  map_ = link_.waitTerrain();
+  map_ = link_.waitTerrain(params_);
   team_size_ = std::max(params_.scouts, id);
   brain_ =
       std::make_unique<ScoutBrain>(id, initialScoutPose(map_, id, team_size_), params_, map_.width(), map_.height());

@@ -20,7 +20,8 @@ namespace escort::robots {
 struct ScoutOptions {
   int id = 1;  ///< scout id, 1..64
   int domain = 0;
-  double wait_s = 30;  ///< seconds to wait for the world
+  double wait_s = 30;           ///< seconds to wait for the world
+  double clock_timeout_s = 10;  ///< mission.clock_timeout: seconds without a clock before giving up
 };
 
 /// @brief One scout's process.

@@ -1,5 +1,10 @@
 #include "team_listener.hpp"
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+
+#include "escort/wire/dds.hpp"
+#include "escort/wire/take.hpp"
+
 namespace escort::robots {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -8,6 +13,7 @@ void TeamListener::open(RobotLink& link, fdds::DataReader* report_reader, Report
                         std::function<void()> deaths) {
   link_ = &link;
   report_reader_ = report_reader;
+  window_ = wire::TickWindow(kReportsBehind, kReportsAhead, link.limits().max_tick);
   reports_ = std::move(reports);
   deaths_ = std::move(deaths);
 }
@@ -26,12 +32,24 @@ void TeamListener::on_data_available(fdds::DataReader* reader) {
     takePoses(reader);
 }
 
-// escort/pose: learns which writer is which robot. Without the link's lock (see on_liveliness_changed).
+// escort/pose: learns which writer is which robot, if that robot's id is its participant's.
+// Without the link's lock (see on_liveliness_changed).
 void TeamListener::takePoses(fdds::DataReader* reader) {
+  const auto bad = [this](const fdds::SampleInfo& info) {
+    link_->reject(wire::topic::kPose, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+  };
   try {
-    takeEach<msg::RobotPose>(reader, [this](const msg::RobotPose& pose, const fdds::SampleInfo& info) {
-      bind(info.publication_handle, pose.robot_id());
-    });
+    wire::takeEach<msg::RobotPose>(
+        reader,
+        [this](msg::RobotPose& pose, const fdds::SampleInfo& info) {
+          const auto& writer = info.sample_identity.writer_guid();
+          auto r = wire::validate(pose, link_->limits());
+          if (r == wire::Reason::BAD_VALUE && wrapHelloHeading(pose)) r = wire::validate(pose, link_->limits());
+          if (r == wire::Reason::OK) r = identity_.claim(pose.robot_id(), writer);
+          if (r != wire::Reason::OK) return link_->reject(wire::topic::kPose, r, writer);
+          bind(info.publication_handle, pose.robot_id());
+        },
+        bad);
   } catch (...) {  // a death could go unseen: the main thread ends the convoy
     {
       std::lock_guard<std::mutex> held(pose_error_mutex_);
@@ -41,18 +59,46 @@ void TeamListener::takePoses(fdds::DataReader* reader) {
   }
 }
 
+wire::Reason TeamListener::admit(const msg::Report& m, const eprosima::fastrtps::rtps::GUID_t& writer) {
+  if (auto r = window_.check(m.tick()); r != wire::Reason::OK) return r;
+  return identity_.claim(m.robot_id(), writer);
+}
+
 // Nothing may escape into Fast DDS's thread: a failure goes to the main thread through the link.
+// Validated here, outside the lock; the tick window and the identity under it.
 void TeamListener::takeReports(fdds::DataReader* reader) {
   std::vector<msg::Report> got;
+  std::vector<eprosima::fastrtps::rtps::GUID_t> writers;
   std::exception_ptr error;
   try {
-    takeEach<msg::Report>(reader, [&](msg::Report& m, const fdds::SampleInfo&) { got.push_back(std::move(m)); });
+    wire::takeEach<msg::Report>(
+        reader,
+        [&](msg::Report& m, const fdds::SampleInfo& info) {
+          const auto& writer = info.sample_identity.writer_guid();
+          if (auto r = wire::validate(m, link_->limits()); r != wire::Reason::OK)
+            return link_->reject(wire::topic::kReport, r, writer);
+          got.push_back(std::move(m));
+          writers.push_back(writer);
+        },
+        [&](const fdds::SampleInfo& info) {
+          link_->reject(wire::topic::kReport, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+        });
   } catch (...) {
     error = std::current_exception();
   }
   if (got.empty() && !error) return;
   auto held = link_->lock();
   if (closed_) return;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    if (auto r = admit(got[i], writers[i]); r != wire::Reason::OK) {
+      link_->reject(wire::topic::kReport, r, writers[i]);
+      continue;
+    }
+    if (kept != i) got[kept] = std::move(got[i]);
+    ++kept;
+  }
+  got.resize(kept);
   try {
     if (!got.empty()) reports_(got);
     if (error) std::rethrow_exception(error);
@@ -67,6 +113,9 @@ void TeamListener::takeReports(fdds::DataReader* reader) {
 // deadlock against keepAlive().
 void TeamListener::on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) {
   PeerWatch::on_liveliness_changed(reader, status);
+  // The ids of a participant whose pose writer is lost or gone are free again (a restart, a rejoin).
+  if (status.not_alive_count_change > 0 || status.alive_count_change < 0)
+    identity_.release(eprosima::fastrtps::rtps::iHandle2GUID(status.last_publication_handle));
   if (status.not_alive_count_change <= 0 || !link_) return;
   deaths_pending_ = true;
   link_->notify();

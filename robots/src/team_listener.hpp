@@ -9,13 +9,16 @@
 #include <vector>
 
 #include "escort/msg/escort.h"
+#include "escort/wire/validate.hpp"
 #include "escort/wire/watch.hpp"
 #include "robot_link.hpp"
 
 namespace escort::robots {
 
 /// @brief Listens on escort/report and escort/pose for the convoy. It must outlive the participant
-/// that calls it; close() ends the deliveries before what they touch goes.
+/// that calls it; close() ends the deliveries before what they touch goes. Every sample is validated
+/// (RobotLink::limits()); a robot id belongs to the participant that sent it first (pose or report)
+/// until that participant's pose writer loses its liveliness: another's samples for it are rejected.
 class TeamListener : public wire::PeerWatch {
  public:
   using Reports = std::function<void(std::vector<msg::Report>&)>;
@@ -25,6 +28,10 @@ class TeamListener : public wire::PeerWatch {
             std::function<void()> deaths);
   /// @brief No delivery runs after this returns (waits for a running one). Call without the lock.
   void close();
+  /// @brief With the link's lock held: the convoy acts on the clock of @p tick; reports outside
+  /// [tick - kReportsBehind, tick + kReportsAhead] are rejected from now on.
+  void advance(std::uint64_t tick) { window_.advance(tick); }
+  static constexpr std::uint64_t kReportsBehind = 64, kReportsAhead = 64;
   /// @brief With the link's lock held (the main thread): rethrows a failed take of escort/pose,
   /// then handles the deaths seen since the last call.
   void handleDeaths();
@@ -37,7 +44,12 @@ class TeamListener : public wire::PeerWatch {
   void takePoses(eprosima::fastdds::dds::DataReader* reader);
   void takeReports(eprosima::fastdds::dds::DataReader* reader);
 
+  /// @brief Under the link's lock: OK when the valid report @p m of @p writer may be fused.
+  wire::Reason admit(const msg::Report& m, const eprosima::fastrtps::rtps::GUID_t& writer);
+
   RobotLink* link_ = nullptr;
+  wire::IdentityTable identity_;
+  wire::TickWindow window_{kReportsBehind, kReportsAhead};  // under the link's lock
   eprosima::fastdds::dds::DataReader* report_reader_ = nullptr;
   Reports reports_;
   std::function<void()> deaths_;
