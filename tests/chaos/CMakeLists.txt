@@ -6,14 +6,12 @@ target_link_libraries(escort-rogue PRIVATE escort::wire escort::app)
 # Beside the mission's programs (build/bin), where the tests look for it.
 set_target_properties(escort-rogue PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# The attacks the world and the launcher withstand (issue 14, phase 2, the world's side); the lead
-# widens ESCORT_ROGUE_ATTACKS to all (test_rogue.sh's default) once the robots validate too.
-set(ESCORT_ROGUE_CI_ATTACKS "nan_team team_at_goal long_plan stolen_pose fake_hellos"
-  CACHE STRING "escort-rogue attacks test_rogue runs (empty: all)")
+# Every attack of escort-rogue (about 40 s); a cache variable narrows it for a quick run.
+set(ESCORT_ROGUE_CI_ATTACKS "" CACHE STRING "escort-rogue attacks test_rogue runs (empty: all)")
 add_test(NAME test_rogue COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_rogue.sh)
 set_tests_properties(test_rogue PROPERTIES
   ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_DOMAIN=120;ESCORT_SOURCE_DIR=${PROJECT_SOURCE_DIR};ESCORT_ROGUE_ATTACKS=${ESCORT_ROGUE_CI_ATTACKS}"
-  TIMEOUT 2400 LABELS chaos RUN_SERIAL TRUE)
+  TIMEOUT 900 LABELS chaos RUN_SERIAL TRUE)
 
 # A SIGKILLed escort-launch leaves no child running (issue 14).
 add_test(NAME test_orphans COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_orphans.sh)

@@ -75,7 +75,9 @@ for i in "${!ATTACKS[@]}"; do
     problems+=("no report")
   elif ! diff -q <(without_rejected "$WORK/base.json") <(without_rejected "$WORK/$attack.json") >/dev/null; then
     problems+=("report differs: $(grep -h '"outcome"\|"ticks"' "$WORK/$attack.json" | tr -d ' \n' | sed 's/,$//')")
-  elif grep -q '^  "rejected"' "$WORK/base.json" && ! rejected "$WORK/$attack.json" | grep -qE ': [1-9][0-9]*'; then
+  elif ! rejected "$WORK/$attack.json" | grep -qE ': [1-9][0-9]*' &&
+    ! grep -qh '^escort-[a-z0-9-]*: rejected samples: ' "$WORK/$attack.logs"/*.log 2>/dev/null; then
+    # The world's rejections are in the report; the robots' in their exit summaries (logs).
     problems+=("no rejection counted")
   fi
   if ((${#problems[@]})); then
