@@ -44,7 +44,7 @@ int ConvoyApp::run() {
     openDeliveries();
     mainLoop();
     link_.printRejections();
-    return app::kExitOk;
+    return finished_ && !at_goal_ ? endOfMission(link_, "escort-convoy") : app::kExitOk;
   } catch (const WorldLost& e) {
     std::fprintf(stderr, "escort-convoy: %s\n", e.what());
     link_.printRejections();
@@ -98,6 +98,7 @@ bool ConvoyApp::onClock(const msg::Clock& clock) {
   if (finished_) return true;
   if (clock.finished()) {
     std::fprintf(stderr, "escort-convoy: mission finished\n");
+    at_goal_ = atGoal(clock, map_, params_);
     auto plan = wire::toMsg(last_tick_, brain_->fullPlan());  // the final plan, for the monitors
     publish(plan_w_, &plan);
     return finished_ = true;

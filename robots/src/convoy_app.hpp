@@ -110,7 +110,7 @@ class ConvoyApp {
   std::chrono::steady_clock::time_point last_plan_time_{};
   PlanStatus last_plan_status_ = PlanStatus::NO_PATH;
   bool finished_ = false;
-  bool short_of_goal_ = false;  // the last clock put the convoy farther than goal_tolerance from the goal
+  bool at_goal_ = false;  // the last clock has the convoy at the goal: the world's goal_reached
 };
 
 }  // namespace escort::robots

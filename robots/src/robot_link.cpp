@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "escort/app/cli.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/take.hpp"
 #include "escort/wire/timing.hpp"
@@ -116,6 +117,35 @@ void RobotLink::reject(const char* topic, wire::Reason reason, const eprosima::f
   guid << writer;
   std::fprintf(stderr, "%s: rejected %s sample from %s: %s\n", me_.c_str(), topic, guid.str().c_str(),
                wire::toString(reason));
+}
+
+std::optional<std::string> RobotLink::outcome(double max_s) {
+  auto& p = *participant_;
+  auto* reader =
+      p.reader(p.topic<msg::StatusPubSubType>(wire::topic::kStatus));  // only now: nobody pays for it per tick
+  std::optional<std::string> found;
+  const auto use = [&](const msg::Status& st, const fdds::SampleInfo& info) {
+    const auto& writer = info.sample_identity.writer_guid();
+    if (auto r = wire::validate(st, limits_); r != wire::Reason::OK) return reject(wire::topic::kStatus, r, writer);
+    if (!world_ || *world_ != writer.guidPrefix)
+      return reject(wire::topic::kStatus, wire::Reason::WRONG_WRITER, writer);
+    if (st.phase() != msg::FINISHED) return;
+    const std::string& json = st.report_json();
+    const auto key = json.find("\"outcome\"");
+    const auto open = key == std::string::npos ? key : json.find('"', json.find(':', key));
+    const auto close = open == std::string::npos ? open : json.find('"', open + 1);
+    if (close != std::string::npos) found = json.substr(open + 1, close - open - 1);
+  };
+  const auto bad = [&](const fdds::SampleInfo& info) {
+    reject(wire::topic::kStatus, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+  };
+  const auto until =
+      SteadyClock::now() + std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(max_s));
+  while (!found && SteadyClock::now() < until && !wire::stopRequested()) {
+    if (reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000)))
+      wire::takeEach<msg::Status>(reader, use, bad);
+  }
+  return found;
 }
 
 void RobotLink::printRejections() const {
@@ -239,6 +269,19 @@ std::optional<RobotState> RobotLink::poseIn(const msg::Clock& c, int id) {
 
 bool RobotLink::inRoster(const msg::Clock& c, int id) {
   return std::find(c.roster().begin(), c.roster().end(), id) != c.roster().end();
+}
+
+bool atGoal(const msg::Clock& c, const TerrainMap& map, const MissionParams& params) {
+  const auto convoy = RobotLink::poseIn(c, kConvoyId);
+  return convoy &&
+         std::hypot(map.goal.x + 0.5 - convoy->pose.x, map.goal.y + 0.5 - convoy->pose.y) <= params.goal_tolerance;
+}
+
+int endOfMission(RobotLink& link, const char* me) {
+  const auto outcome = link.outcome(2.0);
+  if (!outcome || *outcome == "goal_reached") return app::kExitOk;
+  std::fprintf(stderr, "%s: the mission ended short of the goal (outcome %s)\n", me, outcome->c_str());
+  return app::kExitFailure;
 }
 
 }  // namespace escort::robots

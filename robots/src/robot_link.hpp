@@ -65,6 +65,10 @@ class RobotLink {
   /// @brief Counts a sample of @p topic from @p writer rejected for @p reason, and logs the first
   /// one of each writer and reason (any thread).
   void reject(const char* topic, wire::Reason reason, const eprosima::fastrtps::rtps::GUID_t& writer);
+  /// @brief After the last clock: the outcome ("goal_reached", "convoy_lost", ...) in the world's
+  /// final escort/status (transient local, written before that clock), if it comes from the world
+  /// the robot joined within @p max_s; none when the world was stopped (no final status).
+  std::optional<std::string> outcome(double max_s);
   /// @brief Prints the rejection counts, if any (at exit).
   void printRejections() const;
   /// @brief From now on, every clock sample is handed to @p handler as it arrives, in Fast DDS's
@@ -159,5 +163,14 @@ class RobotLink {
   bool world_seen_ = false;
   bool unmatched_ = false;
 };
+
+/// @brief True when the last clock @p c has the convoy within goal_tolerance of the goal: the world
+/// judged goal_reached on that very pose.
+bool atGoal(const msg::Clock& c, const TerrainMap& map, const MissionParams& params);
+/// @brief The exit code of robot @p me after a last clock that has the convoy short of the goal:
+/// kExitFailure (with a message) when the world's final status says the mission ended so, kExitOk
+/// when the outcome is unknown (a stopped world writes no final status). Reads escort/status only
+/// then: a mission that reached the goal costs no reader.
+int endOfMission(RobotLink& link, const char* me);
 
 }  // namespace escort::robots

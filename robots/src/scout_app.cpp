@@ -22,7 +22,7 @@ int ScoutApp::run() {
     link_.onClock([this](const msg::Clock& clock) { return onClock(clock); });
     mainLoop();
     link_.printRejections();
-    return app::kExitOk;
+    return finished_ && !at_goal_ ? endOfMission(link_, me_.c_str()) : app::kExitOk;
   } catch (const WorldLost& e) {
     std::fprintf(stderr, "%s: %s\n", me_.c_str(), e.what());
     link_.printRejections();
@@ -66,6 +66,7 @@ bool ScoutApp::onClock(const msg::Clock& clock) {
   if (finished_) return true;
   if (clock.finished()) {
     std::fprintf(stderr, "%s: mission finished\n", me_.c_str());
+    at_goal_ = atGoal(clock, map_, params_);
     return finished_ = true;
   }
   if (last_tick_ != msg::HELLO_TICK && clock.tick() <= last_tick_) return false;

@@ -62,6 +62,7 @@ class ScoutApp {
   std::unique_ptr<ScoutBrain> brain_;
   RobotState state_{};
   bool joined_ = false, placed_ = false, finished_ = false;
+  bool at_goal_ = false;  // the last clock has the convoy at the goal: the world's goal_reached
   std::uint64_t last_tick_ = msg::HELLO_TICK;
 };
 
