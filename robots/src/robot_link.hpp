@@ -109,10 +109,10 @@ class RobotLink {
   /// old: the MANUAL_BY_TOPIC liveliness and the DEADLINE of the pose topic, and the robot's pose for
   /// monitors and for a world that starts late. @throws Error when the write or the assertion fails.
   void keepAlive();
-  /// @brief @throws WorldLost when the world has gone, or sent no clock for clock_timeout_s since
-  /// the last one. Never call it under lock(): it reads the
-  /// clock reader's status, whose lock Fast DDS holds while the clock handler runs. @throws Error
-  /// when that status cannot be read.
+  /// @brief @throws WorldLost when the world has gone, or sent no valid clock for clock_timeout_s
+  /// once a first clock (valid or not) came. Never call it under lock(): it reads the clock reader's
+  /// status, whose lock Fast DDS holds while the clock handler runs. @throws Error when that status
+  /// cannot be read.
   void checkWorld();
 
   /// @brief The pose of @p id in a clock (its pose at tick k-1), if any.
@@ -124,8 +124,8 @@ class RobotLink {
   void checkClockTimeout(std::chrono::steady_clock::time_point now) const;
   void deliverClock(msg::Clock& c, const eprosima::fastdds::dds::SampleInfo& info);
   /// @brief Under the lock: OK when @p c may be acted on (valid, from the world the robot joined,
-  /// within the tick window); binds the world on the first one.
-  /// Wraps a hello's heading in @p c if that is all that made it invalid.
+  /// within the tick window); binds the world on the first one. Wraps a hello's heading in @p c
+  /// (wrapHelloHeading) when validate() said BAD_VALUE.
   wire::Reason checkClock(msg::Clock& c, const eprosima::fastrtps::rtps::GUID_t& writer);
 
   class ClockListener : public eprosima::fastdds::dds::DataReaderListener {
@@ -146,7 +146,8 @@ class RobotLink {
   // No clock in the past (the robot skips those anyway); the future bounded by the mission's last tick
   // only: a robot that stalled (SIGSTOP) misses clocks, so even in lockstep a gap is legitimate.
   wire::TickWindow clock_window_{0, wire::Limits{}.max_tick};
-  std::atomic<SteadyTicks> last_clock_{0};  // steady_clock ticks of the last accepted clock; 0: none yet
+  // steady_clock ticks of the last valid clock (or of the first clock, if rejected); 0: no clock yet
+  std::atomic<SteadyTicks> last_clock_{0};
   std::function<bool(const msg::Clock&)> clock_handler_;
   bool clock_attached_ = false;  // the clock listener is set on the clock reader
   std::exception_ptr handler_error_;
