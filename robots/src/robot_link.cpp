@@ -68,19 +68,8 @@ void RobotLink::drainClock() {
       });
 }
 
-bool wrapHelloHeading(msg::RobotPose& p) {
-  if (!(std::abs(p.heading()) > 2 * M_PI && std::abs(p.heading()) <= 4 * M_PI)) return false;
-  p.heading(wrapAngle(p.heading()));
-  return true;
-}
-
-wire::Reason RobotLink::checkClock(msg::Clock& c, const eprosima::fastrtps::rtps::GUID_t& writer) {
+wire::Reason RobotLink::checkClock(const msg::Clock& c, const eprosima::fastrtps::rtps::GUID_t& writer) {
   auto r = wire::validate(c, limits_);
-  if (r == wire::Reason::BAD_VALUE) {  // rare: a hello's unwrapped heading (tick 0, a join), wrapped and checked again
-    bool wrapped = false;
-    for (auto& p : c.poses()) wrapped = wrapHelloHeading(p) || wrapped;
-    if (wrapped) r = wire::validate(c, limits_);
-  }
   if (r != wire::Reason::OK) return r;
   if (world_ && *world_ != writer.guidPrefix) return wire::Reason::WRONG_WRITER;
   if (r = clock_window_.check(c.tick()); r != wire::Reason::OK) return r;

@@ -41,10 +41,6 @@ class WorldLost : public Error {
 /// sample is lost).
 void publish(eprosima::fastdds::dds::DataWriter* writer, void* sample);
 
-/// @brief core's initialScoutPose leaves a hello's heading unwrapped (up to 3 pi), which validate()
-/// rejects beyond 2 pi: wraps a heading of 2..4 pi in magnitude in @p p; true if it did.
-bool wrapHelloHeading(msg::RobotPose& p);
-
 /// @brief One robot's link to the mission (see the file's brief).
 class RobotLink {
  public:
@@ -124,9 +120,8 @@ class RobotLink {
   void checkClockTimeout(std::chrono::steady_clock::time_point now) const;
   void deliverClock(msg::Clock& c, const eprosima::fastdds::dds::SampleInfo& info);
   /// @brief Under the lock: OK when @p c may be acted on (valid, from the world the robot joined,
-  /// within the tick window); binds the world on the first one. Wraps a hello's heading in @p c
-  /// (wrapHelloHeading) when validate() said BAD_VALUE.
-  wire::Reason checkClock(msg::Clock& c, const eprosima::fastrtps::rtps::GUID_t& writer);
+  /// within the tick window); binds the world on the first one.
+  wire::Reason checkClock(const msg::Clock& c, const eprosima::fastrtps::rtps::GUID_t& writer);
 
   class ClockListener : public eprosima::fastdds::dds::DataReaderListener {
    public:

@@ -44,7 +44,6 @@ void TeamListener::takePoses(fdds::DataReader* reader) {
         [this](msg::RobotPose& pose, const fdds::SampleInfo& info) {
           const auto& writer = info.sample_identity.writer_guid();
           auto r = wire::validate(pose, link_->limits());
-          if (r == wire::Reason::BAD_VALUE && wrapHelloHeading(pose)) r = wire::validate(pose, link_->limits());
           if (r == wire::Reason::OK) r = identity_.claim(pose.robot_id(), writer);
           if (r != wire::Reason::OK) return link_->reject(wire::topic::kPose, r, writer);
           bind(info.publication_handle, pose.robot_id());

@@ -315,7 +315,8 @@ void Launcher::sampleRss() {
 }
 
 bool Launcher::missionFailed(const Child& c) const {
-  return c.role == Role::WORLD && exitedWith(c.status, app::kExitFailure) && fs::exists(opt_.report_file);
+  // A mission that ended short of the goal: the world wrote its report and every process says 1.
+  return exitedWith(c.status, app::kExitFailure) && fs::exists(opt_.report_file);
 }
 
 void Launcher::reapEnded() {
