@@ -203,12 +203,13 @@ Reason validate(const msg::Report& m, const Limits& l) {
     return Reason::BAD_LENGTH;
   // A scout senses around the cell it stood in before its step (ScoutBrain::sense): r_sense from
   // its pose one step earlier, the cell's centre up to half a diagonal away.
-  const double reach = l.r_sense + l.v_scout + 1 + l.slack;
-  for (auto i : cells) {
-    if (static_cast<std::int64_t>(i) >= cellCount(l)) return Reason::OUT_OF_MAP;
-    const double cx = static_cast<double>(i % static_cast<std::uint32_t>(l.map_width)) + 0.5;
-    const double cy = static_cast<double>(i / static_cast<std::uint32_t>(l.map_width)) + 0.5;
-    if (std::hypot(cx - p.x(), cy - p.y()) > reach) return Reason::OUT_OF_RANGE;
+  const double reach = l.r_sense + l.v_scout + 1 + l.slack, reach2 = reach * reach;
+  const auto n = static_cast<std::uint64_t>(cellCount(l));
+  const auto w = static_cast<std::uint32_t>(l.map_width);
+  for (auto i : cells) {  // on the convoy's critical path: squared distances, no hypot
+    if (i >= n) return Reason::OUT_OF_MAP;
+    const double dx = static_cast<double>(i % w) + 0.5 - p.x(), dy = static_cast<double>(i / w) + 0.5 - p.y();
+    if (dx * dx + dy * dy > reach2) return Reason::OUT_OF_RANGE;
   }
   if (m.sightings().size() > static_cast<std::size_t>(l.max_intruders)) return Reason::BAD_LENGTH;
   for (const auto& s : m.sightings()) {
