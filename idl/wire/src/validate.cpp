@@ -225,14 +225,15 @@ Reason validate(const msg::TeamPoses& m, const Limits& l) {
   if (!tickOk(m.tick(), l)) return Reason::TICK_WINDOW;
   const auto& poses = m.poses();
   if (poses.empty() || poses.size() > static_cast<std::size_t>(l.max_robot_id) + 1) return Reason::BAD_LENGTH;
-  std::vector<std::int32_t> scouts;
+  std::int64_t prev = kConvoyId;  // the convoy first, then scouts by strictly increasing id (no copy per tick)
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (auto r = validate(poses[i], l); r != Reason::OK) return r;
-    if (i == 0 && poses[i].robot_id() != kConvoyId) return Reason::BAD_ID;  // the convoy first
-    if (i > 0) scouts.push_back(poses[i].robot_id());
+    const auto id = poses[i].robot_id();
+    if (i == 0 ? id != kConvoyId : (!robotId(id, l) || id <= prev)) return Reason::BAD_ID;
+    prev = id;
   }
   if (poses[0].tick() != m.tick()) return Reason::TICK_WINDOW;
-  return increasingIds(scouts, 1, l);
+  return Reason::OK;
 }
 
 Reason validate(const msg::Plan& m, const Limits& l) {

@@ -259,6 +259,10 @@ TEST(Validate, rejectsRobotIdsOutOfRangeOrDuplicated) {
   EXPECT_EQ(wire::validate(team, l), Reason::BAD_ID);
   team.poses({pose(0, 100, 20, 9), pose(2, 100, 20, 9), pose(2, 100, 20, 9)});
   EXPECT_EQ(wire::validate(team, l), Reason::BAD_ID);
+  team.poses({pose(0, 100, 20, 9), pose(0, 100, 20, 9)});  // a second convoy
+  EXPECT_EQ(wire::validate(team, l), Reason::BAD_ID);
+  team.poses({pose(0, 100, 20, 9), pose(1, 100, 20, 9), pose(3, 100, 20, 9)});
+  EXPECT_EQ(wire::validate(team, l), Reason::OK);
   auto p = pose(0, 100, 20, 5);
   p.role(msg::SCOUT);  // id 0 is the convoy
   EXPECT_EQ(wire::validate(p, l), Reason::BAD_ID);
