@@ -2,7 +2,7 @@
 add_library(escort_robot_link STATIC src/robot_link.cpp)
 target_link_libraries(escort_robot_link PUBLIC escort::wire escort::app)
 
-add_executable(escort-convoy src/convoy_main.cpp src/convoy_app.cpp src/report_inbox.cpp src/team_listener.cpp)
+add_executable(escort-convoy src/convoy_main.cpp src/convoy_app.cpp src/belief_share.cpp src/report_inbox.cpp src/team_listener.cpp)
 target_link_libraries(escort-convoy PRIVATE escort_robot_link)
 
 add_executable(escort-scout src/scout_main.cpp src/scout_app.cpp)

@@ -13,8 +13,11 @@ namespace escort::robots {
 namespace fdds = eprosima::fastdds::dds;
 using SteadyClock = std::chrono::steady_clock;
 
-ConvoyApp::ConvoyApp(const MissionParams& params, ConvoyOptions options)
-    : params_(params), opt_(options), link_(opt_.domain, kConvoyId, opt_.wait_s, false, opt_.clock_timeout_s) {
+ConvoyApp::ConvoyApp(const Config& own, app::ConfigOrigins origins, ConvoyOptions options)
+    : own_(own),
+      origins_(std::move(origins)),
+      opt_(options),
+      link_(opt_.domain, kConvoyId, opt_.wait_s, false, opt_.clock_timeout_s) {
   auto& p = link_.participant();
   // The report reader comes first, so that the scouts' report writers have matched it when the
   // world starts the mission (reports are volatile). Until open() it leaves samples in the reader.
@@ -28,8 +31,6 @@ ConvoyApp::ConvoyApp(const MissionParams& params, ConvoyOptions options)
   // The convoy echoes the weights in force (transient local), so that escort-ctl get/set see
   // them for as long as the convoy lives, whoever set them.
   params_w_ = p.writer(params_topic);
-  auto echo = wire::toMsg(0, params_.belief.weights);
-  publish(params_w_, &echo);
   plan_w_ = p.writer(p.topic<msg::PlanPubSubType>(wire::topic::kPlan));
 }
 
@@ -60,15 +61,40 @@ void ConvoyApp::stop() {
 bool ConvoyApp::stopping() const { return stop_ || wire::stopRequested(); }
 
 void ConvoyApp::start() {
-  map_ = link_.waitTerrain(params_);
+  auto mission = link_.join(own_, origins_);
+  params_ = mission.params;
+  map_ = std::move(mission.map);
+  auto echo = wire::toMsg(0, params_.belief.weights);  // the mission's weights, once they are known
+  publish(params_w_, &echo);
   brain_ = std::make_unique<ConvoyBrain>(map_, params_);
   state_ = {kConvoyId, brain_->pose(), Behaviour::NONE};
   // Hello once the world hears the convoy's team poses and the expected scouts' report writers
   // have matched the convoy's reader (bounded: scouts may come later, and then wait for it).
   link_.waitMatched(team_w_, 1, 3.0);
   link_.waitMatched(report_r_, params_.scouts, 3.0);
+  restoreBelief();
   link_.hello(state_);
   std::fprintf(stderr, "escort-convoy: terrain %d x %d received, announced\n", map_.width(), map_.height());
+}
+
+void ConvoyApp::restoreBelief() {
+  auto patch = belief_.restore(3.0);
+  if (patch.cells.empty()) return;  // a new mission
+  std::fprintf(stderr, "escort-convoy: rebuilt %zu known cells from the team (the world's record of the belief)\n",
+               patch.cells.size());
+  restored_ = std::move(patch);
+}
+
+void ConvoyApp::resumeTeamState(const msg::Clock& clock, ConvoyInputs& in) {
+  if (resumed_) return;
+  resumed_ = true;
+  if (restored_) in.reports.push_back({kConvoyId, in.tick - 1, std::move(*restored_), {}});
+  restored_.reset();
+  const auto pose = RobotLink::poseIn(clock, kConvoyId);
+  if (clock.tick() == 0 || !pose) return;  // tick 0: the hello pose is the brain's
+  brain_->resumeAt(pose->pose);
+  std::fprintf(stderr, "escort-convoy: resuming the mission at tick %llu from the world's pose (%.1f, %.1f)\n",
+               static_cast<unsigned long long>(clock.tick()), pose->pose.x, pose->pose.y);
 }
 
 void ConvoyApp::openDeliveries() {
@@ -86,6 +112,7 @@ void ConvoyApp::mainLoop() {
       link_.waitEvent(held, 0.1);
       if (finished_) break;
       link_.keepAlive();
+      if (resumed_) belief_.share(brain_->belief(), last_tick_);  // the record a restart rebuilds from
       team_.handleDeaths();
       if (pending_ && SteadyClock::now() - pending_since_ > patience) act(true);
       if (relay_ && SteadyClock::now() - relay_->since > patience) tryRelay(true);
@@ -159,6 +186,7 @@ void ConvoyApp::act(bool give_up) {
   const std::vector<int> reporters(clock.reporters().begin(), clock.reporters().end());
   in.reports = k == 0 ? std::vector<ScoutReport>{} : inbox_.take(reporters, k - 1, !clock.lockstep());
   in.weights = takeWeights(k);
+  resumeTeamState(clock, in);
   auto next = rosterOf(clock);
   pending_.reset();  // `clock` is gone from here on
   const auto out = brain_->step(in);

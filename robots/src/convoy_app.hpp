@@ -12,6 +12,7 @@
 #include <set>
 #include <vector>
 
+#include "belief_share.hpp"
 #include "escort/core/convoy.hpp"
 #include "escort/core/mission_params.hpp"
 #include "escort/core/terrain.hpp"
@@ -40,7 +41,9 @@ class ConvoyApp {
  public:
   /// @brief Joins the domain and creates the convoy's readers and writers. @throws Error when DDS
   /// fails.
-  ConvoyApp(const MissionParams& params, ConvoyOptions options);
+  /// The mission is the world's: @p own is the convoy's own configuration, @p origins its explicit
+  /// keys (RobotLink::join).
+  ConvoyApp(const Config& own, app::ConfigOrigins origins, ConvoyOptions options);
   /// @brief Stops the handlers, then leaves the domain.
   ~ConvoyApp();
   ConvoyApp(const ConvoyApp&) = delete;
@@ -63,6 +66,12 @@ class ConvoyApp {
   };
 
   void start();
+  /// @brief Restart: the belief from the world's record of it (BeliefShare::restore), fused at the
+  /// first tick acted on.
+  void restoreBelief();
+  /// @brief At the first tick acted on, @p in gets the restored belief and, in a running mission
+  /// (a restarted convoy), the brain the pose the world has of the convoy in @p clock.
+  void resumeTeamState(const msg::Clock& clock, ConvoyInputs& in);
   void openDeliveries();
   void mainLoop();
   /// @brief The clock handler (RobotLink::onClock); true once the mission finished.
@@ -85,6 +94,8 @@ class ConvoyApp {
   void publishPlan(std::uint64_t k, PlanStatus status);
   bool stopping() const;
 
+  Config own_;                  // the convoy's own configuration; the world's replaces it in start()
+  app::ConfigOrigins origins_;  // the keys it was given explicitly
   MissionParams params_;
   ConvoyOptions opt_;
   std::atomic<bool> stop_{false};
@@ -92,6 +103,9 @@ class ConvoyApp {
   // then the link (its participant), then the listener that participant calls.
   TeamListener team_;
   RobotLink link_;
+  BeliefShare belief_{link_};
+  std::optional<MapPatch> restored_;  // the record's known cells, until the first tick fuses them
+  bool resumed_ = false;              // the first tick was acted on
   eprosima::fastdds::dds::DataReader *report_r_ = nullptr, *params_r_ = nullptr;
   eprosima::fastdds::dds::DataWriter *team_w_ = nullptr, *params_w_ = nullptr, *plan_w_ = nullptr;
   TerrainMap map_;

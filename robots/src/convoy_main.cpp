@@ -19,12 +19,13 @@ int main(int argc, char** argv) {
     app.add_option("--report-wait", opt.report_wait_s, "seconds to wait for a scout's reports of a tick")
         ->capture_default_str();
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
-    const auto config = cfg.load();
-    const auto params = escort::missionParams(config);
+    escort::app::ConfigOrigins origins;
+    const auto config = cfg.load(&origins);
+    (void)escort::missionParams(config);  // bad own values: exit 2 before joining
     opt.clock_timeout_s = config.getDouble("mission.clock_timeout");
     escort::wire::installStopSignals();
     opt.domain = escort::wire::resolveDomain(domain);
-    escort::robots::ConvoyApp convoy(params, opt);
+    escort::robots::ConvoyApp convoy(config, std::move(origins), opt);
     return convoy.run();
   });
 }

@@ -24,6 +24,7 @@ RobotLink::RobotLink(int domain, int robot_id, double wait_s, bool reports, doub
   participant_ = std::make_unique<wire::Participant>(domain, wire::robotParticipantName(robot_id));
   auto& p = *participant_;
   terrain_r_ = p.reader(p.topic<msg::TerrainTilePubSubType>(wire::topic::kTerrain));
+  mission_r_ = p.reader(p.topic<msg::MissionConfigPubSubType>(wire::topic::kMission));
   clock_r_ = p.reader(p.topic<msg::ClockPubSubType>(wire::topic::kClock));
   pose_w_ = p.writer(p.topic<msg::RobotPosePubSubType>(wire::topic::kPose));
   if (reports) report_w_ = p.writer(p.topic<msg::ReportPubSubType>(wire::topic::kReport));
@@ -194,11 +195,15 @@ void RobotLink::checkClockTimeout(SteadyClock::time_point now) const {
                   " s (mission.clock_timeout): the world stopped ticking; stopping");
 }
 
-TerrainMap RobotLink::waitTerrain(const MissionParams& params) {
+TerrainMap RobotLink::waitTerrain() {
   wire::TerrainAssembler assembler;
   const auto use = [&](const msg::TerrainTile& t, const fdds::SampleInfo& info) {
+    const auto& writer = info.sample_identity.writer_guid();
     if (auto r = wire::validate(t); r != wire::Reason::OK)  // before the assembler: no wrap, no huge map
-      return reject(wire::topic::kTerrain, r, info.sample_identity.writer_guid());
+      return reject(wire::topic::kTerrain, r, writer);
+    if (world_ && *world_ != writer.guidPrefix)
+      return reject(wire::topic::kTerrain, wire::Reason::WRONG_WRITER, writer);
+    world_ = writer.guidPrefix;  // the world: its mission configuration and clocks only, from now on
     assembler.add(t);
   };
   const auto bad = [&](const fdds::SampleInfo& info) {
@@ -208,18 +213,52 @@ TerrainMap RobotLink::waitTerrain(const MissionParams& params) {
     keepAlive();
     if (terrain_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000)))
       wire::takeEach<msg::TerrainTile>(terrain_r_, use, bad);
-    if (assembler.complete()) {
-      auto map = assembler.map();
-      limits_ = wire::limitsFor(params, map.width(), map.height());
-      clock_window_ = wire::TickWindow(0, limits_.max_tick, limits_.max_tick);
-      return map;
-    }
+    if (assembler.complete()) return assembler.map();
     if (SteadyClock::now() - started_ > std::chrono::duration<double>(wait_s_))
       throw WorldLost("no terrain from escort-world on domain " + std::to_string(participant_->domain()) + " after " +
                       std::to_string(static_cast<int>(wait_s_)) + " s (" + std::to_string(assembler.tiles()) + " of " +
                       std::to_string(assembler.tileCount()) + " tiles)");
   }
   throw WorldLost("stopped before the terrain arrived");
+}
+
+Config RobotLink::waitMission() {
+  std::optional<Config> got;
+  const auto use = [&](const msg::MissionConfig& m, const fdds::SampleInfo& info) {
+    const auto& writer = info.sample_identity.writer_guid();
+    if (!world_ || *world_ != writer.guidPrefix)  // an outsider's mission is none of this robot's
+      return reject(wire::topic::kMission, wire::Reason::WRONG_WRITER, writer);
+    Config c;
+    if (auto r = wire::validate(m, &c); r != wire::Reason::OK) return reject(wire::topic::kMission, r, writer);
+    got = std::move(c);
+  };
+  const auto bad = [&](const fdds::SampleInfo& info) {
+    reject(wire::topic::kMission, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+  };
+  while (!got && !wire::stopRequested()) {
+    keepAlive();
+    wire::takeEach<msg::MissionConfig>(mission_r_, use, bad);
+    if (got) break;
+    if (SteadyClock::now() - started_ > std::chrono::duration<double>(wait_s_))
+      throw WorldLost("no mission configuration (escort/mission) from escort-world on domain " +
+                      std::to_string(participant_->domain()) + " after " + std::to_string(static_cast<int>(wait_s_)) +
+                      " s: is the world older than this robot?");
+    mission_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+  }
+  if (!got) throw WorldLost("stopped before the mission configuration arrived");
+  return *got;
+}
+
+RobotLink::Mission RobotLink::join(const Config& own, const app::ConfigOrigins& origins) {
+  auto map = waitTerrain();
+  const auto world = waitMission();
+  auto config = app::adoptMission(own, origins, world);  // a conflict: ConfigError, exit 2
+  auto params = missionParams(config);
+  limits_ = wire::limitsFor(params, map.width(), map.height());
+  clock_window_ = wire::TickWindow(0, limits_.max_tick, limits_.max_tick);
+  std::fprintf(stderr, "%s: the world's mission configuration adopted (%zu keys, %zu of them given here)\n",
+               me_.c_str(), configSchema().size(), origins.size());
+  return {std::move(config), std::move(params), std::move(map)};
 }
 
 void RobotLink::waitMatched(fdds::DataWriter* writer, int count, double max_s) {

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "escort/app/config_file.hpp"
+#include "escort/core/config.hpp"
 #include "escort/core/error.hpp"
 #include "escort/core/mission_params.hpp"
 #include "escort/core/terrain.hpp"
@@ -53,11 +55,24 @@ class RobotLink {
   wire::Participant& participant() { return *participant_; }
   int id() const { return id_; }
 
-  /// @brief Assembles the terrain from escort/terrain (tiles validated before they are used), and
-  /// sets limits() for a mission of @p params on it. @throws WorldLost after wait_s.
-  TerrainMap waitTerrain(const MissionParams& params);
-  /// @brief What samples are validated against (after waitTerrain()).
+  /// @brief What a robot joins: the mission's configuration (the world's), its parameters, the map.
+  struct Mission {
+    Config config;
+    MissionParams params;
+    TerrainMap map;
+  };
+  /// @brief Joins the world's mission: assembles the terrain from escort/terrain (tiles validated
+  /// before they are used; the participant of the first valid tile is the world, whose samples alone
+  /// count from then on), adopts the world's configuration from escort/mission (app::adoptMission:
+  /// @p own for the process-local keys, a conflict with an explicit key of @p origins throws
+  /// ConfigError), and sets limits(). @throws WorldLost when either has not come after wait_s.
+  Mission join(const Config& own, const app::ConfigOrigins& origins);
+  /// @brief What samples are validated against (after join()).
   const wire::Limits& limits() const { return limits_; }
+  /// @brief True when @p writer belongs to the world this robot joined (after join()).
+  bool fromWorld(const eprosima::fastrtps::rtps::GUID_t& writer) const {
+    return world_ && *world_ == writer.guidPrefix;
+  }
   /// @brief Counts a sample of @p topic from @p writer rejected for @p reason, and logs the first
   /// one of each writer and reason (any thread).
   void reject(const char* topic, wire::Reason reason, const eprosima::fastrtps::rtps::GUID_t& writer);
@@ -116,6 +131,9 @@ class RobotLink {
   static bool inRoster(const msg::Clock& c, int id);
 
  private:
+  TerrainMap waitTerrain();
+  /// @brief The world's configuration (escort/mission, validated, from the world only).
+  Config waitMission();
   void drainClock();
   void checkClockTimeout(std::chrono::steady_clock::time_point now) const;
   void deliverClock(msg::Clock& c, const eprosima::fastdds::dds::SampleInfo& info);
@@ -150,7 +168,7 @@ class RobotLink {
   std::condition_variable event_;
   ClockListener clock_listener_{*this};
   std::unique_ptr<wire::Participant> participant_;  // after the listener: deleted before it
-  eprosima::fastdds::dds::DataReader *terrain_r_ = nullptr, *clock_r_ = nullptr;
+  eprosima::fastdds::dds::DataReader *terrain_r_ = nullptr, *clock_r_ = nullptr, *mission_r_ = nullptr;
   eprosima::fastdds::dds::DataWriter *pose_w_ = nullptr, *report_w_ = nullptr;
   msg::RobotPose last_pose_;  // the latest hello or tick pose, rewritten by keepAlive()
   bool have_pose_ = false;

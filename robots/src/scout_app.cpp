@@ -8,8 +8,9 @@
 
 namespace escort::robots {
 
-ScoutApp::ScoutApp(const MissionParams& params, ScoutOptions options)
-    : params_(params),
+ScoutApp::ScoutApp(const Config& own, app::ConfigOrigins origins, ScoutOptions options)
+    : own_(own),
+      origins_(std::move(origins)),
       opt_(options),
       me_("escort-scout-" + std::to_string(opt_.id)),
       link_(opt_.domain, opt_.id, opt_.wait_s, true, opt_.clock_timeout_s) {}
@@ -39,7 +40,9 @@ bool ScoutApp::stopping() const { return stop_ || wire::stopRequested(); }
 
 void ScoutApp::start() {
   const int id = opt_.id;
-  map_ = link_.waitTerrain(params_);
+  auto mission = link_.join(own_, origins_);
+  params_ = mission.params;
+  map_ = std::move(mission.map);
   team_size_ = std::max(params_.scouts, id);
   brain_ =
       std::make_unique<ScoutBrain>(id, initialScoutPose(map_, id, team_size_), params_, map_.width(), map_.height());

@@ -27,8 +27,9 @@ struct ScoutOptions {
 /// @brief One scout's process.
 class ScoutApp {
  public:
-  /// @brief Joins the domain as scout options.id. @throws Error when DDS fails.
-  ScoutApp(const MissionParams& params, ScoutOptions options);
+  /// @brief Joins the domain as scout options.id, to fly the world's mission: @p own is the scout's
+  /// own configuration, @p origins its explicit keys (RobotLink::join). @throws Error when DDS fails.
+  ScoutApp(const Config& own, app::ConfigOrigins origins, ScoutOptions options);
   /// @brief Stops the clock handler, then leaves the domain.
   ~ScoutApp();
   ScoutApp(const ScoutApp&) = delete;
@@ -50,6 +51,8 @@ class ScoutApp {
   void announce(const msg::Clock& clock);
   bool stopping() const;
 
+  Config own_;                  // the scout's own configuration; the world's replaces it in start()
+  app::ConfigOrigins origins_;  // the keys it was given explicitly
   MissionParams params_;
   ScoutOptions opt_;
   std::string me_;  // the program's name in messages: escort-scout-<id>

@@ -18,12 +18,13 @@ int main(int argc, char** argv) {
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
     app.add_option("--wait", opt.wait_s, "seconds to wait for the world")->capture_default_str();
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
-    const auto config = cfg.load();
-    const auto params = escort::missionParams(config);
+    escort::app::ConfigOrigins origins;
+    const auto config = cfg.load(&origins);
+    (void)escort::missionParams(config);  // bad own values: exit 2 before joining
     opt.clock_timeout_s = config.getDouble("mission.clock_timeout");
     escort::wire::installStopSignals();
     opt.domain = escort::wire::resolveDomain(domain);
-    escort::robots::ScoutApp scout(params, opt);
+    escort::robots::ScoutApp scout(config, std::move(origins), opt);
     return scout.run();
   });
 }

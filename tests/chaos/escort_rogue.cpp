@@ -21,6 +21,7 @@
 #include "escort/core/error.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/mission.hpp"
 #include "escort/wire/timing.hpp"
 #include "escort/wire/validate.hpp"
 #include "raw_payload.hpp"
@@ -457,6 +458,19 @@ void fakeHellos(Rogue& r, const char* name, long count) {
   sent(name, count, "hellos of scouts that never act");
 }
 
+// A mission configuration as the world's would be, but with another planner weight and seed: valid
+// in every field (digest included), so only its writer gives it away. Transient local, written
+// before the world and the robots start.
+void forgedMission(Rogue& r, const char* name, long count) {
+  auto* w = r.writer<msg::MissionConfigPubSubType>(wire::topic::kMission, 0);
+  escort::Config c;
+  c.set("weights.distance_transform", "7");
+  c.set("mission.seed", "99");
+  auto m = wire::toMissionMsg(c);
+  for (long i = 0; i < count; ++i) write(w, &m);
+  sent(name, count, "mission configuration with weights.distance_transform=7, mission.seed=99 (transient local)");
+}
+
 struct Attack {
   const char* name;
   const char* what;
@@ -482,6 +496,7 @@ const std::vector<Attack>& attacks() {
       {"stolen_pose", "a pose claiming a live scout's id, then silence", 5, false, stolenPose},
       {"duplicate_scout_hello", "a second scout with a live scout's id", 1, false, duplicateScoutHello},
       {"fake_hellos", "hellos of scouts that never act", 3, false, fakeHellos},
+      {"forged_mission", "a valid-looking mission configuration from an outsider", 1, true, forgedMission},
   };
   return all;
 }

@@ -8,8 +8,9 @@ source "$(dirname "$0")/../integration/lib.sh"
 
 # One case each: the attacks of issue 14 (escort-rogue --list has them all, this list must too).
 ATTACKS=(bad_bool_clock huge_tick_clock nan_pose_clock nan_team team_at_goal tile_wrap tile_huge_map
-  forged_reports future_reports long_plan bad_params max_revision stolen_pose duplicate_scout_hello fake_hellos)
-EARLY=" tile_wrap tile_huge_map "  # sent before the mission starts: the robots join after them
+  forged_reports future_reports long_plan bad_params max_revision stolen_pose duplicate_scout_hello fake_hellos
+  forged_mission)
+EARLY=" tile_wrap tile_huge_map forged_mission "  # sent before the mission starts: the robots join after them
 read -r -a RUN <<<"${ESCORT_ROGUE_ATTACKS:-${ATTACKS[*]}}"
 TIMEOUT=${ESCORT_ROGUE_TIMEOUT:-60}
 MISSION=(--scouts 3 --seed 2)

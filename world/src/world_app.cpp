@@ -19,6 +19,7 @@
 #include "escort/core/render.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/convert.hpp"
+#include "escort/wire/mission.hpp"
 #include "escort/wire/take.hpp"
 #include "escort/wire/timing.hpp"
 
@@ -74,6 +75,11 @@ std::string guidText(const eprosima::fastrtps::rtps::GUID_t& g) {
 void PoseInbox::setLimits(const wire::Limits& limits) {
   limits_ = limits;
   convoy_gate_.emplace(limits);
+}
+
+bool PoseInbox::takeConvoyRejoin() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(convoy_rejoined_, false);
 }
 
 bool PoseInbox::fromConvoy(const eprosima::fastrtps::rtps::GUID_t& writer) {
@@ -152,7 +158,10 @@ void PoseInbox::takePoses(fdds::DataReader* reader) {
         s.pose = m;
         s.publication = info.publication_handle;
         std::lock_guard lock(mutex_);
-        if (m.robot_id() == kConvoyId) convoy_ = writer.guidPrefix;
+        if (m.robot_id() == kConvoyId) {
+          if (convoy_ && *convoy_ != writer.guidPrefix) convoy_rejoined_ = wake_up = woken_ = true;
+          convoy_ = writer.guidPrefix;
+        }
         if (m.tick() == msg::HELLO_TICK) wake_up = woken_ = true;
         inbox_.push_back(std::move(s));
       },
@@ -202,6 +211,7 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   auto& p = *participant_;
   clock_w_ = p.writer(p.topic<msg::ClockPubSubType>(wire::topic::kClock));
   terrain_w_ = p.writer(p.topic<msg::TerrainTilePubSubType>(wire::topic::kTerrain));
+  mission_w_ = p.writer(p.topic<msg::MissionConfigPubSubType>(wire::topic::kMission));
   intruders_w_ = p.writer(p.topic<msg::IntrudersPubSubType>(wire::topic::kIntruders));
   status_w_ = p.writer(p.topic<msg::StatusPubSubType>(wire::topic::kStatus));
   // The listener tells its readers apart by pointer: it is attached once it knows them.
@@ -214,6 +224,7 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   wire::check(team_r_->set_listener(&watch_, fdds::StatusMask::data_available()), "set_listener on escort/team");
   if (report_r_)
     wire::check(report_r_->set_listener(&watch_, fdds::StatusMask::data_available()), "set_listener on escort/report");
+  belief_ = std::make_unique<BeliefRecord>(p);
   pose_r_ = p.reader(p.topic<msg::RobotPosePubSubType>(wire::topic::kPose), &watch_,
                      fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
 }
@@ -374,6 +385,7 @@ bool WorldApp::collectPoses(std::uint64_t tick, std::map<int, RobotState>& got) 
   while (!wire::stopRequested()) {
     drainPoses(tick, &got, &team_came);
     dropDead();
+    convoyRejoined();
     if (convoyGone()) return false;
     if (SteadyClock::now() >= period_end) return true;
     std::this_thread::sleep_for(1ms);
@@ -472,6 +484,7 @@ bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got)
   const bool status_due = opt_.status_every > 0 ? k % static_cast<std::uint64_t>(opt_.status_every) == 0
                                                 : k == 0 || now - last_status_ >= 100ms;
   if (outcome != Outcome::RUNNING || status_due) {
+    belief_->drain(watch_, limits_);  // the convoy writes changed tiles every half second
     publishStatus(k, outcome == Outcome::RUNNING ? msg::RUNNING : msg::FINISHED);
     last_status_ = now;
   }
@@ -484,6 +497,21 @@ bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got)
   world_.stepIntruders(convoy, scouts);
   for (auto& [id, s] : joining_) current_[id] = s;  // joiners act from the next tick
   joining_.clear();
+  return true;
+}
+
+bool WorldApp::convoyRejoined() {
+  if (!watch_.takeConvoyRejoin()) return true;
+  convoy_suspect_.reset();
+  if (!opt_.quiet)
+    std::fprintf(stderr,
+                 "escort-world: a new escort-convoy process took over at tick %llu (record: %zu belief tiles)\n",
+                 static_cast<unsigned long long>(k_), belief_->tiles());
+  if (opt_.rate_hz) return true;  // free-running: it acts on the next clock
+  if (!finishTick(k_, {})) return false;
+  reporters_.clear();
+  ++k_;
+  startTick();
   return true;
 }
 
@@ -526,6 +554,7 @@ void WorldApp::runLockstep() {
       startTick();
       continue;
     }
+    if (!convoyRejoined()) return;
     if (convoyGone()) {
       world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));
       return;
@@ -544,6 +573,9 @@ void WorldApp::publishLastClock(std::uint64_t tick) {
 }
 
 int WorldApp::run() {
+  // The mission's one configuration, before the terrain: a robot that has the map finds it there.
+  auto mission = wire::toMissionMsg(config_);
+  if (!mission_w_->write(&mission)) throw std::runtime_error("DDS: write on escort/mission failed");
   auto tiles = wire::toTiles(world_.map());
   for (auto& t : tiles)
     if (!terrain_w_->write(&t)) throw std::runtime_error("DDS: write on escort/terrain failed");
@@ -553,6 +585,7 @@ int WorldApp::run() {
   if (!waitForTeam()) return wire::stopRequested() ? app::kExitOk : app::kExitFailure;
   current_ = joining_;
   joining_.clear();
+  watch_.takeConvoyRejoin();  // a convoy restarted before tick 0 is simply the convoy
   const auto mission_start = SteadyClock::now();
   if (opt_.rate_hz)
     runFreeRunning();

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "belief_record.hpp"
 #include "escort/core/config.hpp"
 #include "escort/core/world.hpp"
 #include "escort/msg/escort.h"
@@ -73,6 +74,9 @@ class PoseInbox : public wire::PeerWatch {
   void setLimits(const wire::Limits& limits);
   /// @brief True when @p writer belongs to the convoy's participant (the one whose hello was taken).
   bool fromConvoy(const eprosima::fastrtps::rtps::GUID_t& writer);
+  /// @brief True once after a pose of the convoy came from another participant than the convoy's so
+  /// far: a restarted convoy process (the dead one's id was released first).
+  bool takeConvoyRejoin();
   /// @brief Counts a rejected sample of @p topic; logs it the first time for this writer and reason.
   void reject(const std::string& topic, wire::Reason reason, const eprosima::fastrtps::rtps::GUID_t& writer);
   const wire::Rejections& rejections() const { return rejections_; }
@@ -95,6 +99,7 @@ class PoseInbox : public wire::PeerWatch {
   wire::Rejections rejections_;
   std::mutex mutex_;
   std::optional<eprosima::fastrtps::rtps::GuidPrefix_t> convoy_;  // the convoy's participant
+  bool convoy_rejoined_ = false;
   std::optional<wire::SpeedGate> convoy_gate_;
   wire::TickWindow team_window_{1000, 1};
   std::condition_variable cv_;
@@ -136,6 +141,10 @@ class WorldApp {
   bool finishTick(std::uint64_t tick, const std::map<int, RobotState>& got);
   /// @brief Lockstep: starts tick k_ (expects its team poses, publishes its clock).
   void startTick();
+  /// @brief A restarted convoy said hello: true when it is going on with the mission. Lockstep: the
+  /// dead convoy's tick k_ is finished with the poses of k_-1 (nobody holds its reports any more),
+  /// and tick k_+1 names no reporters, so the new convoy waits for no report it cannot get.
+  bool convoyRejoined();
   void drainPoses(std::uint64_t tick, std::map<int, RobotState>* got, bool* team_came);
   void drainPlan();
   void publishClock(std::uint64_t tick, bool finished);
@@ -159,8 +168,9 @@ class WorldApp {
   std::chrono::duration<double> stall_timeout_;  // mission.stall_timeout
   PoseInbox watch_;
   std::unique_ptr<wire::Participant> participant_;
+  std::unique_ptr<BeliefRecord> belief_;  // after the participant: gone before it
   eprosima::fastdds::dds::DataWriter *clock_w_ = nullptr, *terrain_w_ = nullptr, *intruders_w_ = nullptr,
-                                     *status_w_ = nullptr;
+                                     *status_w_ = nullptr, *mission_w_ = nullptr;
   eprosima::fastdds::dds::DataReader *pose_r_ = nullptr, *team_r_ = nullptr, *report_r_ = nullptr, *plan_r_ = nullptr;
 
   std::map<int, RobotState> current_;  // roster: pose at tick k-1 (hello pose for a joiner)

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -24,16 +25,46 @@ void flatten(const YAML::Node& node, const std::string& prefix, std::vector<std:
   }
 }
 
+// As text Config::set parses back to the same value (doubles: the shortest round trip).
+std::string valueText(const Config::Value& v) {
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
+  if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (const auto* s = std::get_if<std::string>(&v)) return *s;
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, std::get<double>(v));
+  return std::string(buf, ec == std::errc() ? end : buf);
+}
+
 }  // namespace
 
-Config loadConfig(const std::string& yaml_file, const std::vector<std::string>& sets) {
+Config loadConfig(const std::string& yaml_file, const std::vector<std::string>& sets, ConfigOrigins* origins) {
   Config c;
-  if (!yaml_file.empty()) mergeConfigFile(c, yaml_file);
-  for (const auto& s : sets) c.set(s);
+  if (!yaml_file.empty()) mergeConfigFile(c, yaml_file, origins);
+  for (const auto& s : sets) {
+    c.set(s);
+    if (origins) (*origins)[s.substr(0, s.find('='))] = "--set";  // c.set() checked the form
+  }
   return c;
 }
 
-void mergeConfigFile(Config& config, const std::string& path) {
+bool isProcessLocal(const std::string& key) { return key == "mission.clock_timeout" || key == "mission.stall_timeout"; }
+
+Config adoptMission(const Config& own, const ConfigOrigins& origins, const Config& world) {
+  Config adopted = world;
+  for (const auto& k : configSchema()) {
+    if (isProcessLocal(k.key)) {
+      adopted.set(k.key, valueText(own.value(k.key)), "own");
+      continue;
+    }
+    const auto it = origins.find(k.key);
+    if (it == origins.end() || own.value(k.key) == world.value(k.key)) continue;
+    throw ConfigError(k.key + "=" + valueText(own.value(k.key)) + " (" + it->second + ") conflicts with the world's " +
+                      valueText(world.value(k.key)) + "; drop it or start the world with it");
+  }
+  return adopted;
+}
+
+void mergeConfigFile(Config& config, const std::string& path, ConfigOrigins* origins) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open configuration file");
   YAML::Node root;
@@ -47,7 +78,10 @@ void mergeConfigFile(Config& config, const std::string& path) {
     if (!root.IsMap()) throw ConfigError(path + ": the top level must be a map of keys");
     flatten(root, "", flat, path);
   }
-  for (const auto& [key, node] : flat) config.set(key, node.Scalar(), path);
+  for (const auto& [key, node] : flat) {
+    config.set(key, node.Scalar(), path);
+    if (origins) (*origins)[key] = path;
+  }
 }
 
 std::string configYaml(const Config& config) {

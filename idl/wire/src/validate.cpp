@@ -5,6 +5,7 @@
 
 #include "escort/core/config.hpp"
 #include "escort/core/error.hpp"
+#include "escort/wire/mission.hpp"
 
 namespace escort::wire {
 
@@ -111,6 +112,8 @@ const char* toString(Reason r) {
       return "wrong_writer";
     case Reason::UNDECODABLE:
       return "undecodable";
+    case Reason::BAD_KEY:
+      return "bad_key";
   }
   return "unknown";
 }
@@ -262,6 +265,49 @@ Reason validate(const msg::Status& m, const Limits& l) {
   if (!finite({m.convoy_x(), m.convoy_y(), m.distance_to_goal()})) return Reason::NON_FINITE;
   if (!insideMap(m.convoy_x(), m.convoy_y(), l)) return Reason::OUT_OF_MAP;
   if (m.distance_to_goal() < 0 || m.report_json().size() > (1u << 20)) return Reason::BAD_VALUE;
+  return Reason::OK;
+}
+
+Reason validate(const msg::MissionConfig& m, Config* out) {
+  const auto& schema = configSchema();
+  if (m.entries().size() > 256) return Reason::BAD_LENGTH;  // the IDL bound
+  if (m.entries().size() != schema.size()) return Reason::BAD_KEY;
+  std::set<std::string> seen;
+  Config c;
+  for (const auto& e : m.entries()) {
+    const std::string key = e.key().to_string();
+    if (!seen.insert(key).second) return Reason::BAD_KEY;
+    try {
+      c.set(key, e.value().to_string(), "escort/mission");
+    } catch (const ConfigError&) {  // an unknown key, or a value the schema does not allow
+      const bool known = std::any_of(schema.begin(), schema.end(), [&](const ConfigKey& k) { return k.key == key; });
+      return known ? Reason::BAD_VALUE : Reason::BAD_KEY;
+    }
+  }
+  try {
+    (void)missionParams(c);  // whatever missionParams() checks beyond single keys
+  } catch (const ConfigError&) {
+    return Reason::BAD_VALUE;
+  }
+  if (m.digest() != missionDigest(m)) return Reason::BAD_VALUE;
+  if (out) *out = std::move(c);
+  return Reason::OK;
+}
+
+Reason validate(const msg::BeliefTile& m, const Limits& l) {
+  const std::int64_t W = m.map_width(), H = m.map_height(), T = msg::TILE_SIZE;
+  if (W != l.map_width || H != l.map_height) return Reason::BAD_MAP_SIZE;
+  // 64-bit sums of 32-bit fields, as for terrain tiles: no unsigned wrap back into the map.
+  const std::int64_t x0 = m.x0(), y0 = m.y0(), w = m.width(), h = m.height();
+  if (w < 1 || h < 1 || w > T || h > T || x0 + w > W || y0 + h > H) return Reason::BAD_RECT;
+  if (x0 % T != 0 || y0 % T != 0 || (w != T && x0 + w != W) || (h != T && y0 + h != H)) return Reason::BAD_RECT;
+  const std::int64_t nx = (W + T - 1) / T, ny = (H + T - 1) / T;
+  if (m.tile_id() != (y0 / T) * nx + x0 / T) return Reason::BAD_RECT;
+  if (m.tiles_known() > nx * ny) return Reason::BAD_VALUE;
+  if (!tickOk(m.tick(), l)) return Reason::TICK_WINDOW;
+  const auto n = static_cast<std::size_t>(w * h);
+  if (m.known().size() != n || m.value().size() != n) return Reason::BAD_LENGTH;
+  if (std::any_of(m.known().begin(), m.known().end(), [](std::uint8_t k) { return k > 1; })) return Reason::BAD_VALUE;
   return Reason::OK;
 }
 

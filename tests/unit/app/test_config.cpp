@@ -105,3 +105,39 @@ TEST(Config, badFilesAreErrors) {
             std::string::npos);
   EXPECT_NE(errorOf([] { Config().set("novalue"); }).find("key=value"), std::string::npos);
 }
+
+// ---- one mission, one configuration (issue 14) --------------------------------------------------
+
+TEST(AdoptMission, theWorldsValuesReplaceWhatTheRobotDidNotSet) {
+  Config world;
+  world.set("weights.distance_transform", "4");
+  world.set("mission.seed", "7");
+  world.set("mission.clock_timeout", "99");
+  app::ConfigOrigins origins;
+  Config own = app::loadConfig("", {"mission.clock_timeout=3", "mission.seed=7"}, &origins);
+  EXPECT_EQ(origins, (app::ConfigOrigins{{"mission.clock_timeout", "--set"}, {"mission.seed", "--set"}}));
+  const auto adopted = app::adoptMission(own, origins, world);
+  EXPECT_EQ(adopted.getDouble("weights.distance_transform"), 4);
+  EXPECT_EQ(adopted.getInt("mission.seed"), 7);
+  EXPECT_EQ(adopted.getDouble("mission.clock_timeout"), 3);  // process-local: the robot's own
+}
+
+TEST(AdoptMission, anExplicitConflictNamesTheKeyWhereAndBothValues) {
+  Config world;
+  world.set("weights.distance_transform", "4");
+  app::ConfigOrigins origins;
+  const auto own = app::loadConfig("", {"weights.distance_transform=1"}, &origins);
+  try {
+    app::adoptMission(own, origins, world);
+    FAIL() << "no conflict reported";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(
+        e.what(),
+        "weights.distance_transform=1 (--set) conflicts with the world's 4; drop it or start the world with it");
+  }
+  const auto file = writeTmp("own.yaml", "mission:\n  seed: 8\n");
+  origins.clear();
+  const auto from_file = app::loadConfig(file, {}, &origins);
+  EXPECT_EQ(origins.at("mission.seed"), file);
+  EXPECT_THROW(app::adoptMission(from_file, origins, world), ConfigError);
+}

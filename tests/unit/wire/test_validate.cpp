@@ -14,6 +14,7 @@
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/convert.hpp"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/mission.hpp"
 #include "escort/wire/validate.hpp"
 #include "raw_payload.hpp"
 
@@ -361,6 +362,116 @@ TEST(Validate, rejectsWeightsOutsideTheSchemaRange) {
   EXPECT_EQ(wire::validate(m), Reason::OK);
   m.w_traversability(1000.5);
   EXPECT_EQ(wire::validate(m), Reason::BAD_WEIGHT);
+}
+
+// ---- escort/mission: the world's configuration -------------------------------------------------
+
+TEST(MissionConfig, roundTripsEveryKeyExactly) {
+  Config c;
+  c.set("weights.distance_transform", "4");
+  c.set("map.tree_density", "0.0015");
+  c.set("scout.omega_max", "0.1234567890123");
+  c.set("planner.unknown", "pessimistic");
+  c.set("mission.seed", "4294967295");
+  Config back;
+  ASSERT_EQ(wire::validate(wire::toMissionMsg(c), &back), Reason::OK);
+  for (const auto& k : configSchema()) EXPECT_EQ(back.value(k.key), c.value(k.key)) << k.key;
+}
+
+TEST(MissionConfig, rejectsUnknownMissingAndDuplicatedKeys) {
+  const auto good = wire::toMissionMsg(Config());
+  auto m = good;
+  m.entries()[3].key("mission.nonsense");
+  m.digest(wire::missionDigest(m));
+  EXPECT_EQ(wire::validate(m), Reason::BAD_KEY);
+  m = good;
+  m.entries().pop_back();
+  m.digest(wire::missionDigest(m));
+  EXPECT_EQ(wire::validate(m), Reason::BAD_KEY);
+  m = good;
+  m.entries()[1] = m.entries()[0];
+  m.digest(wire::missionDigest(m));
+  EXPECT_EQ(wire::validate(m), Reason::BAD_KEY);
+  m = good;
+  m.entries().resize(300, m.entries()[0]);  // beyond the IDL bound of 256
+  EXPECT_EQ(wire::validate(m), Reason::BAD_LENGTH);
+}
+
+TEST(MissionConfig, rejectsValuesTheSchemaDoesNotAllow) {
+  const auto good = wire::toMissionMsg(Config());
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, std::string>>{{"weights.distance", "nan"},
+                                                        {"weights.distance", "-1"},
+                                                        {"weights.gradient", "1e308"},
+                                                        {"mission.scouts", "65"},
+                                                        {"mission.seed", "18446744073709551615"},
+                                                        {"planner.unknown", "maybe"},
+                                                        {"map.width", "0x10"}}) {
+    auto m = good;
+    for (auto& e : m.entries())
+      if (e.key().to_string() == key) e.value(value);
+    m.digest(wire::missionDigest(m));
+    EXPECT_EQ(wire::validate(m), Reason::BAD_VALUE) << key << "=" << value;
+  }
+}
+
+TEST(MissionConfig, rejectsADigestThatIsNotTheEntries) {
+  auto m = wire::toMissionMsg(Config());
+  m.digest(m.digest() ^ 1);
+  EXPECT_EQ(wire::validate(m), Reason::BAD_VALUE);
+  Config untouched;
+  untouched.set("mission.seed", "5");
+  EXPECT_EQ(wire::validate(m, &untouched), Reason::BAD_VALUE);
+  EXPECT_EQ(untouched.getInt("mission.seed"), 5);  // a rejected sample leaves the output alone
+}
+
+// ---- escort/belief: the convoy's belief tiles ---------------------------------------------------
+
+TEST(BeliefTile, roundTripsTheKnownCellsOfATile) {
+  BeliefMap belief(250, 1000, params().belief);
+  belief.applyPatch({5u * 250 + 7, 200u * 250 + 130}, {42, 0});
+  wire::BeliefDiff diff;
+  const auto changed = diff.takeChanged(belief);
+  ASSERT_EQ(changed, (std::vector<std::uint32_t>{0, 3}));  // (7, 5) in tile 0, (130, 200) in tile 3
+  EXPECT_TRUE(diff.takeChanged(belief).empty());
+  MapPatch patch;
+  for (auto id : changed) {
+    const auto t = wire::toBeliefTile(belief, id, 12);
+    ASSERT_EQ(wire::validate(t, limits()), Reason::OK);
+    wire::addKnownCells(t, patch);
+  }
+  EXPECT_EQ(patch.cells, (std::vector<std::uint32_t>{5u * 250 + 7, 200u * 250 + 130}));
+  EXPECT_EQ(patch.values, (std::vector<std::uint8_t>{42, 0}));
+}
+
+TEST(BeliefTile, rejectsRectanglesThatWrapOrLeaveTheMap) {
+  BeliefMap belief(250, 1000, params().belief);
+  const auto good = wire::toBeliefTile(belief, 1, 0);  // x0 128, width 122 (the map's edge)
+  ASSERT_EQ(wire::validate(good, limits()), Reason::OK);
+  auto t = good;
+  t.x0(0xFFFFFF80u);  // + 128 wraps to 0 in 32 bits
+  EXPECT_EQ(wire::validate(t, limits()), Reason::BAD_RECT);
+  t = good;
+  t.width(msg::TILE_SIZE);  // past the map's right edge
+  EXPECT_EQ(wire::validate(t, limits()), Reason::BAD_RECT);
+  t = good;
+  t.tile_id(0);  // not the tile at its origin
+  EXPECT_EQ(wire::validate(t, limits()), Reason::BAD_RECT);
+  t = good;
+  t.map_width(1u << 31);
+  EXPECT_EQ(wire::validate(t, limits()), Reason::BAD_MAP_SIZE);
+  t = good;
+  t.known().pop_back();
+  EXPECT_EQ(wire::validate(t, limits()), Reason::BAD_LENGTH);
+  t = good;
+  t.known()[0] = 2;
+  EXPECT_EQ(wire::validate(t, limits()), Reason::BAD_VALUE);
+  t = good;
+  t.tiles_known(17);  // the map has 2 x 8 tiles
+  EXPECT_EQ(wire::validate(t, limits()), Reason::BAD_VALUE);
+  t = good;
+  t.tick(std::uint64_t{1} << 62);
+  EXPECT_EQ(wire::validate(t, limits()), Reason::TICK_WINDOW);
 }
 
 TEST(RevisionGate, aHugeRevisionCannotLockTheOperatorOut) {

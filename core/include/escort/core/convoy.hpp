@@ -64,6 +64,8 @@ class ConvoyBrain {
   PlanResult fullPlan() const { return planner_->currentPlan(); }
 
   const Pose& pose() const { return pose_; }
+  /// @brief Puts the convoy at @p pose: a restarted convoy process resumes where the world saw it.
+  void resumeAt(const Pose& pose) { pose_ = pose; }
   const BeliefMap& belief() const { return belief_; }
   Cell goal() const { return goal_; }
 

@@ -22,8 +22,8 @@ enum ExitCode : int {
 struct ConfigOptions {
   std::string file;
   std::vector<std::string> sets;
-  /// @brief Builds the Config. @throws ConfigError.
-  Config load() const { return loadConfig(file, sets); }
+  /// @brief Builds the Config; with @p origins, where each explicit key came from. @throws ConfigError.
+  Config load(ConfigOrigins* origins = nullptr) const { return loadConfig(file, sets, origins); }
 };
 
 /// @brief Adds --config FILE and repeatable --set key=value to @p app.

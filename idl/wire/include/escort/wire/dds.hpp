@@ -36,6 +36,9 @@ inline constexpr const char* kTeam = "escort/team";
 inline constexpr const char* kPlan = "escort/plan";
 inline constexpr const char* kParams = "escort/params";
 inline constexpr const char* kStatus = "escort/status";
+inline constexpr const char* kMission = "escort/mission";             ///< world -> robots: the configuration
+inline constexpr const char* kBelief = "escort/belief";               ///< convoy -> world: its fused map
+inline constexpr const char* kBeliefRecord = "escort/belief_record";  ///< world -> convoy: the record of it
 }  // namespace topic
 
 /// @brief Largest DDS domain id escort accepts (the RTPS port mapping's limit is 232).

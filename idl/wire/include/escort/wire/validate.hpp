@@ -45,6 +45,7 @@ enum class Reason {
   BAD_VALUE,     ///< another number outside its meaningful range (a cost, a text length)
   WRONG_WRITER,  ///< a sample for a robot id from another participant than the one bound to it
   UNDECODABLE,   ///< the payload is not valid CDR of the topic's type
+  BAD_KEY,       ///< a configuration key missing from the schema, duplicated or missing (escort/mission)
 };
 
 /// @brief "ok", "non_finite", "out_of_map", ... (the names of the `rejected` counters).
@@ -91,6 +92,15 @@ Reason validate(const msg::Plan& m, const Limits& l);
 /// RevisionGate's).
 Reason validate(const msg::Params& m);
 Reason validate(const msg::Status& m, const Limits& l);
+/// @brief escort/mission: every schema key exactly once (BAD_KEY otherwise, BAD_LENGTH beyond the
+/// IDL bound), every value loadable by Config::set and the whole a valid mission (missionParams)
+/// (BAD_VALUE: the ConfigError is caught), the digest that of the entries (BAD_VALUE). With @p out,
+/// the configuration it carries (only when OK).
+Reason validate(const msg::MissionConfig& m, Config* out = nullptr);
+/// @brief escort/belief, escort/belief_record: a tile of the mission's map (l's size), its
+/// rectangle checked like a terrain tile's (64-bit, aligned, numbered row-major), width * height
+/// known flags (0 or 1) and values, a tick up to max_tick, tiles_known up to the map's tile count.
+Reason validate(const msg::BeliefTile& m, const Limits& l);
 /// @}
 
 /// @brief Ticks accepted around a clock: [now - behind, now + ahead]. Before the first advance()
