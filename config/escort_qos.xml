@@ -18,7 +18,8 @@
        heartbeating a killed peer. escort/team and reports keep positive ACKs.
      - terrain, plan, params, status: transient local, so late joiners get the current state.
      - mission, belief, belief_record: transient local like terrain (keyed tiles; the mission one
-       sample): a robot adopts the world's configuration, a restarted convoy its belief record. -->
+       sample): a robot adopts the world's configuration, a restarted convoy its belief record; the
+       mission reader keeps 16, so that an outsider's sample cannot replace the world's unseen. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -101,7 +102,7 @@
     </data_writer>
     <data_reader profile_name="escort/mission">
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos><resourceLimitsQos><max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance></resourceLimitsQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
 

@@ -163,7 +163,23 @@ void RobotLink::keepAlive() {
   }
 }
 
+void RobotLink::drainMission() {
+  wire::takeEach<msg::MissionConfig>(
+      mission_r_,
+      [&](const msg::MissionConfig& m, const fdds::SampleInfo& info) {
+        const auto& writer = info.sample_identity.writer_guid();
+        auto r = fromWorld(writer) ? wire::validate(m) : wire::Reason::WRONG_WRITER;
+        if (r == wire::Reason::OK && m.digest() != mission_digest_)
+          r = wire::Reason::BAD_VALUE;  // no change mid-mission
+        if (r != wire::Reason::OK) reject(wire::topic::kMission, r, writer);
+      },
+      [&](const fdds::SampleInfo& info) {
+        reject(wire::topic::kMission, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());
+      });
+}
+
 void RobotLink::checkWorld() {
+  if (mission_digest_ != 0) drainMission();
   fdds::SubscriptionMatchedStatus st;
   wire::check(clock_r_->get_subscription_matched_status(st), "reading the matched status of escort/clock");
   const auto now = SteadyClock::now();
@@ -231,6 +247,7 @@ Config RobotLink::waitMission() {
     Config c;
     if (auto r = wire::validate(m, &c); r != wire::Reason::OK) return reject(wire::topic::kMission, r, writer);
     got = std::move(c);
+    mission_digest_ = m.digest();
   };
   const auto bad = [&](const fdds::SampleInfo& info) {
     reject(wire::topic::kMission, wire::Reason::UNDECODABLE, info.sample_identity.writer_guid());

@@ -134,6 +134,9 @@ class RobotLink {
   TerrainMap waitTerrain();
   /// @brief The world's configuration (escort/mission, validated, from the world only).
   Config waitMission();
+  /// @brief escort/mission samples after join(): an outsider's are rejected and counted, the
+  /// world's are the mission's already.
+  void drainMission();
   void drainClock();
   void checkClockTimeout(std::chrono::steady_clock::time_point now) const;
   void deliverClock(msg::Clock& c, const eprosima::fastdds::dds::SampleInfo& info);
@@ -153,6 +156,7 @@ class RobotLink {
   int id_;
   std::string me_;  // the program's name in messages
   double wait_s_, clock_timeout_s_;
+  std::uint64_t mission_digest_ = 0;  // of the world's configuration adopted
   wire::Limits limits_;
   wire::Rejections rejections_;
   std::optional<eprosima::fastrtps::rtps::GuidPrefix_t> world_;  // the participant of the first valid clock
