@@ -44,12 +44,14 @@ done
 export ESCORT_TRANSPORT=udp
 on() { local h=$1; shift; ip netns exec "$tag-$h" "$@"; }
 
-"$BIN/escort-sim" -q --seed 3 --scouts 3 --report "$WORK/sim.json" >/dev/null
-start world ip netns exec "$tag-world" "$BIN/escort-world" --seed 3 --scouts 3 --report "$WORK/net.json" --wait 60
+# Only the world gets the mission's options: the robots adopt its escort/mission.
+MISSION=(--seed 3 --scouts 3 --set weights.distance_transform=2)
+"$BIN/escort-sim" -q "${MISSION[@]}" --report "$WORK/sim.json" >/dev/null
+start world ip netns exec "$tag-world" "$BIN/escort-world" "${MISSION[@]}" --report "$WORK/net.json" --wait 60
 world=${PIDS[-1]}
-start convoy ip netns exec "$tag-convoy" "$BIN/escort-convoy" --set mission.seed=3 --wait 60
+start convoy ip netns exec "$tag-convoy" "$BIN/escort-convoy" --wait 60
 for id in 1 2 3; do
-  start "scout$id" ip netns exec "$tag-scouts" "$BIN/escort-scout" --id "$id" --set mission.scouts=3 --set mission.seed=3 --wait 60
+  start "scout$id" ip netns exec "$tag-scouts" "$BIN/escort-scout" --id "$id" --wait 60
 done
 rc=0; wait_pid "$world" 300 || rc=$?
 ((rc == 0)) || fail "escort-world exited $rc"
@@ -60,9 +62,9 @@ echo "three hosts: identical report"
 export ESCORT_DOMAIN=$((ESCORT_DOMAIN + 1))
 start world2 ip netns exec "$tag-world" "$BIN/escort-world" --seed 4 --scouts 2 --rate 60 --report "$WORK/net2.json" --wait 60
 world2=${PIDS[-1]}
-start convoy2 ip netns exec "$tag-convoy" "$BIN/escort-convoy" --set mission.seed=4 --wait 60
-start scout21 ip netns exec "$tag-scouts" "$BIN/escort-scout" --id 1 --set mission.scouts=2 --wait 60
-start scout22 ip netns exec "$tag-scouts" "$BIN/escort-scout" --id 2 --set mission.scouts=2 --wait 60
+start convoy2 ip netns exec "$tag-convoy" "$BIN/escort-convoy" --wait 60
+start scout21 ip netns exec "$tag-scouts" "$BIN/escort-scout" --id 1 --wait 60
+start scout22 ip netns exec "$tag-scouts" "$BIN/escort-scout" --id 2 --wait 60
 victim=${PIDS[-1]}
 wait_log "$WORK/scout22.log" "in the roster" 60 || fail "scout 2 never joined"
 sleep 2
