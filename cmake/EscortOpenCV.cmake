@@ -13,3 +13,8 @@ add_library(escort::opencv_core ALIAS escort_opencv_core)
 add_library(escort_opencv_imgcodecs INTERFACE)
 target_link_libraries(escort_opencv_imgcodecs INTERFACE ${ESCORT_OPENCV_imgcodecs_LIBRARY} escort_opencv_core)
 add_library(escort::opencv_imgcodecs ALIAS escort_opencv_imgcodecs)
+# escort::opencv_videoio (video files: escort-sim's --video only, libopencv-videoio-dev).
+find_library(ESCORT_OPENCV_videoio_LIBRARY opencv_videoio REQUIRED)
+add_library(escort_opencv_videoio INTERFACE)
+target_link_libraries(escort_opencv_videoio INTERFACE ${ESCORT_OPENCV_videoio_LIBRARY} escort_opencv_core)
+add_library(escort::opencv_videoio ALIAS escort_opencv_videoio)

@@ -12,6 +12,7 @@ map:
   street_spacing: 140             # mean distance between parallel streets (cells); [20, 2000]
   building_density: 0.12          # target share of the map covered by buildings (share); [0, 0.5]
   tree_density: 0.0015            # tree clusters per cell (1/cell); [0, 0.05]
+  main_street: true               # a main street joins start and goal (false: none; the streets are the cross and side ones); true | false
 
 mission:
   seed: 1                         # seed of the map, the intruders and the tie-breaks; [0, 4294967295]
@@ -49,6 +50,7 @@ weights:
 
 planner:
   unknown: optimistic             # unknown cells: optimistic = flat intruder-free street; pessimistic = off-street next to an intruder; optimistic | pessimistic
-  danger_radius: 30               # radius of influence of a known intruder on the danger layer (cells); [1, 500]
-  danger_hysteresis: 2             # an intruder is redrawn on the danger layer once it moved this far (cells); [1, 100]
-  intruder_memory: 60             # a sighted intruder is forgotten this long after it was last seen (ticks); [1, 1000000]
+  danger_model: bounded           # intruder danger: bounded = linear fall-off over danger_radius from intruders remembered intruder_memory ticks; paper = 8-bit distance transform of the intruders in view, on sensed cells; bounded | paper
+  danger_radius: 30               # radius of influence of a known intruder on the danger layer (bounded model) (cells); [1, 500]
+  danger_hysteresis: 2            # an intruder is redrawn on the danger layer once it moved this far (bounded model) (cells); [1, 100]
+  intruder_memory: 60             # a sighted intruder is forgotten this long after it was last seen (bounded model) (ticks); [1, 1000000]

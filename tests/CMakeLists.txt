@@ -12,6 +12,7 @@ function(escort_add_unit_test name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(render)
 add_subdirectory(integration)
 add_subdirectory(bench)
 add_subdirectory(chaos)

@@ -11,7 +11,7 @@ add_executable(escort-spy src/escort_spy.cpp)
 target_link_libraries(escort-spy PRIVATE escort_tools_convert escort::app)
 
 add_executable(escort-sim src/escort_sim.cpp)
-target_link_libraries(escort-sim PRIVATE escort::app nlohmann_json::nlohmann_json)
+target_link_libraries(escort-sim PRIVATE escort::app escort::video nlohmann_json::nlohmann_json)
 
 add_executable(escort-launch src/escort_launch.cpp src/launcher.cpp)
 target_link_libraries(escort-launch PRIVATE escort::wire escort::app nlohmann_json::nlohmann_json)

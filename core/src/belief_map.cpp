@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "escort/core/error.hpp"
+#include "escort/core/intruder_layer.hpp"
 #include "escort/core/terrain.hpp"
 
 namespace escort {
@@ -15,6 +16,12 @@ UnknownPolicy unknownPolicyFrom(const std::string& s) {
   if (s == "optimistic") return UnknownPolicy::OPTIMISTIC;
   if (s == "pessimistic") return UnknownPolicy::PESSIMISTIC;
   throw ConfigError("planner.unknown = '" + s + "': expected optimistic or pessimistic");
+}
+
+DangerModel dangerModelFrom(const std::string& s) {
+  if (s == "bounded") return DangerModel::BOUNDED;
+  if (s == "paper") return DangerModel::PAPER;
+  throw ConfigError("planner.danger_model = '" + s + "': expected paper or bounded");
 }
 
 BeliefMap::BeliefMap(int width, int height, const BeliefParams& params)
@@ -59,15 +66,18 @@ void BeliefMap::refreshCell(std::size_t i) {
     c.height = heightLevels()[v];
     c.danger = danger_.at(i);
   } else {
+    // The paper model's danger is that of sensed cells only (Fig. 12 d).
     c.off_street = pess;
-    c.danger = pess ? 255 : danger_.at(i);
+    c.danger = pess ? 255 : (params_.danger_model == DangerModel::PAPER ? 0 : danger_.at(i));
   }
   c.blocked = obstacles_near_.at(i) > 0;
   recordChange(i, [&] { return costs_.set(i, c); });
 }
 
 void BeliefMap::refreshDanger(std::size_t i) {
-  if (!known_.at(i) && params_.unknown == UnknownPolicy::PESSIMISTIC) return;  // unknown: full danger anyway
+  // An unknown cell is at full danger anyway (pessimistic), or masked out (paper model).
+  if (!known_.at(i) && (params_.unknown == UnknownPolicy::PESSIMISTIC || params_.danger_model == DangerModel::PAPER))
+    return;
   recordChange(i, [&] { return costs_.setDanger(i, danger_.at(i)); });
 }
 
@@ -111,7 +121,48 @@ void BeliefMap::applySightings(long tick, const std::vector<IntruderSighting>& s
   }
 }
 
+std::vector<Cell> BeliefMap::intrudersInView(long tick) const {
+  std::vector<Cell> cells;
+  for (const auto& [id, k] : intruders_)
+    if (k.last_seen >= tick - 1) cells.push_back(k.cell);
+  std::sort(cells.begin(), cells.end(), [](Cell a, Cell b) { return a.y < b.y || (a.y == b.y && a.x < b.x); });
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  return cells;
+}
+
+void BeliefMap::updatePaper(long tick) {
+  std::erase_if(intruders_, [&](const auto& kv) { return kv.second.last_seen < tick - 1; });  // no memory
+  auto now = intrudersInView(tick);
+  if (now == paper_drawn_) return;
+  paper_drawn_.swap(now);
+  recomputePaperDanger(now);
+}
+
+void BeliefMap::recomputePaperDanger(const std::vector<Cell>& before) {
+  // Only cells within reach of an intruder drawn before or now can change: their bounding box.
+  int x0 = width(), y0 = height(), x1 = -1, y1 = -1;
+  auto grow = [&](const std::vector<Cell>& cells) {
+    for (const auto& c : cells)
+      x0 = std::min(x0, c.x), y0 = std::min(y0, c.y), x1 = std::max(x1, c.x), y1 = std::max(y1, c.y);
+  };
+  grow(before);
+  grow(paper_drawn_);
+  if (x1 < 0) return;
+  x0 = std::max(0, x0 - kPaperDangerReach), y0 = std::max(0, y0 - kPaperDangerReach);
+  x1 = std::min(width() - 1, x1 + kPaperDangerReach), y1 = std::min(height() - 1, y1 + kPaperDangerReach);
+  const auto window = paperDangerWindow(width(), height(), paper_drawn_, x0, y0, x1, y1);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const auto d = window(x - x0, y - y0);
+      const auto i = danger_.index(x, y);
+      if (danger_.at(i) == d) continue;
+      danger_.at(i) = d;
+      refreshDanger(i);
+    }
+}
+
 void BeliefMap::update(long tick) {
+  if (params_.danger_model == DangerModel::PAPER) return updatePaper(tick);
   std::erase_if(intruders_, [&](const auto& kv) { return kv.second.last_seen < tick - params_.intruder_memory; });
   // Which drawn positions moved, appeared or vanished: recompute the windows around both ends.
   const int R = static_cast<int>(std::ceil(params_.danger_radius));

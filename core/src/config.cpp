@@ -15,6 +15,9 @@ ConfigKey num(std::string key, ConfigType t, std::string def, double lo, double 
 ConfigKey choice(std::string key, std::string def, std::vector<std::string> choices, std::string doc) {
   return ConfigKey{std::move(key), ConfigType::CHOICE, std::move(def), 0, 0, std::move(choices), "", std::move(doc)};
 }
+ConfigKey boolean(std::string key, std::string def, std::string doc) {
+  return ConfigKey{std::move(key), ConfigType::BOOL, std::move(def), 0, 0, {}, "", std::move(doc)};
+}
 constexpr auto I = ConfigType::INT;
 constexpr auto D = ConfigType::DOUBLE;
 
@@ -26,6 +29,8 @@ std::vector<ConfigKey> makeSchema() {
       num("map.street_spacing", D, "140", 20, 2000, "cells", "mean distance between parallel streets"),
       num("map.building_density", D, "0.12", 0, 0.5, "share", "target share of the map covered by buildings"),
       num("map.tree_density", D, "0.0015", 0, 0.05, "1/cell", "tree clusters per cell"),
+      boolean("map.main_street", "true",
+              "a main street joins start and goal (false: none; the streets are the cross and side ones)"),
       // The mission.
       num("mission.seed", I, "1", 0, 4294967295.0, "", "seed of the map, the intruders and the tie-breaks"),
       num("mission.max_ticks", I, "4000", 1, 1000000, "ticks",
@@ -65,12 +70,15 @@ std::vector<ConfigKey> makeSchema() {
       // The planner's belief (paper V: optimistic unknown terrain).
       choice("planner.unknown", "optimistic", {"optimistic", "pessimistic"},
              "unknown cells: optimistic = flat intruder-free street; pessimistic = off-street next to an intruder"),
+      choice("planner.danger_model", "bounded", {"bounded", "paper"},
+             "intruder danger: bounded = linear fall-off over danger_radius from intruders remembered "
+             "intruder_memory ticks; paper = 8-bit distance transform of the intruders in view, on sensed cells"),
       num("planner.danger_radius", D, "30", 1, 500, "cells",
-          "radius of influence of a known intruder on the danger layer"),
+          "radius of influence of a known intruder on the danger layer (bounded model)"),
       num("planner.danger_hysteresis", I, "2", 1, 100, "cells",
-          "an intruder is redrawn on the danger layer once it moved this far"),
+          "an intruder is redrawn on the danger layer once it moved this far (bounded model)"),
       num("planner.intruder_memory", I, "60", 1, 1000000, "ticks",
-          "a sighted intruder is forgotten this long after it was last seen"),
+          "a sighted intruder is forgotten this long after it was last seen (bounded model)"),
   };
 }
 

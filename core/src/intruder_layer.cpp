@@ -27,4 +27,62 @@ Grid<std::uint8_t> intruderLayer(int width, int height, const std::vector<Cell>&
   return out;
 }
 
+namespace {
+// 255 - round(sqrt(d2)) of each squared distance below kPaperDangerReach2, computed once.
+const std::vector<std::uint8_t>& paperLevels() {
+  static const auto table = [] {
+    std::vector<std::uint8_t> t(kPaperDangerReach2);
+    for (int d2 = 0; d2 < kPaperDangerReach2; ++d2)
+      t[d2] = static_cast<std::uint8_t>(255 - std::lround(std::sqrt(static_cast<double>(d2))));
+    return t;
+  }();
+  return table;
+}
+}  // namespace
+
+Grid<std::uint8_t> paperDangerLayer(int width, int height, const std::vector<Cell>& intruders) {
+  return paperDangerWindow(width, height, intruders, 0, 0, width - 1, height - 1);
+}
+
+Grid<std::uint8_t> paperDangerWindow(int width, int height, const std::vector<Cell>& intruders, int x0, int y0, int x1,
+                                     int y1) {
+  Grid<std::uint8_t> out(x1 - x0 + 1, y1 - y0 + 1, 0);
+  std::vector<Cell> src;
+  for (const auto& c : intruders)
+    if (c.x >= 0 && c.y >= 0 && c.x < width && c.y < height) src.push_back(c);
+  if (src.empty()) return out;
+  if (src.size() > 12) {
+    // Many intruders: OpenCV's exact transform over a window that holds the cells and every intruder.
+    int bx0 = x0, by0 = y0, bx1 = x1, by1 = y1;
+    for (const auto& c : src)
+      bx0 = std::min(bx0, c.x), by0 = std::min(by0, c.y), bx1 = std::max(bx1, c.x), by1 = std::max(by1, c.y);
+    cv::Mat bin(by1 - by0 + 1, bx1 - bx0 + 1, CV_8UC1, cv::Scalar(255)), dist;
+    for (const auto& c : src) bin.at<std::uint8_t>(c.y - by0, c.x - bx0) = 0;
+    cv::distanceTransform(bin, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        out(x - x0, y - y0) =
+            static_cast<std::uint8_t>(255 - std::min(255.0f, std::round(dist.at<float>(y - by0, x - bx0))));
+    return out;
+  }
+  // A few: the nearest one's squared distance, row by row, through the level table.
+  const auto& levels = paperLevels();
+  std::vector<int> dy2(src.size());
+  for (int y = y0; y <= y1; ++y) {
+    bool near = false;
+    for (std::size_t k = 0; k < src.size(); ++k) {
+      dy2[k] = (y - src[k].y) * (y - src[k].y);
+      near = near || dy2[k] < kPaperDangerReach2;
+    }
+    if (!near) continue;
+    std::uint8_t* row = &out(0, y - y0);
+    for (int x = x0; x <= x1; ++x) {
+      int best = kPaperDangerReach2;
+      for (std::size_t k = 0; k < src.size(); ++k) best = std::min(best, (x - src[k].x) * (x - src[k].x) + dy2[k]);
+      if (best < kPaperDangerReach2) row[x - x0] = levels[static_cast<std::size_t>(best)];
+    }
+  }
+  return out;
+}
+
 }  // namespace escort

@@ -212,6 +212,7 @@ MapGeneratorParams mapGeneratorParams(const Config& c) {
   p.building_density = c.getDouble("map.building_density");
   p.tree_density = c.getDouble("map.tree_density");
   p.clearance = static_cast<int>(c.getInt("convoy.size"));
+  p.main_street = c.getBool("map.main_street");
   return p;
 }
 
@@ -226,16 +227,23 @@ TerrainMap generateMap(const MapGeneratorParams& prm) {
   const int main_w = std::clamp(f.across / 30, 3, 9);  // street half-widths grow a little with the map
   const int side_w = std::max(2, main_w - 1);
   const std::vector<int> cross = paintCrossStreets(f, prm.street_spacing, side_w, rng);
-  paintMainStreet(f, cross, main_w, rng);
+  if (prm.main_street) paintMainStreet(f, cross, main_w, rng);
   paintSideStreets(f, cross, side_w, rng);
   const int margin = prm.clearance + 2;
   Grid<std::uint8_t> keep_out = keepOutArea(f, margin);
   placeBuildings(f, keep_out, margin, prm.building_density, rng);
+  const Grid<std::uint8_t> buildings = f.obstacle;
   plantTrees(f, keep_out, prm.tree_density, rng);
   TerrainMap map;
   map.cells = encodeHeights(f, prm, tall);
-  const auto ends = findEndpoints(map.cells);
-  // Cannot fail: the main street reaches the middle of both short edges.
+  // Cannot fail: both short edges are kept free of buildings and trees.
+  auto ends = findEndpoints(map.cells);
+  if (!prm.main_street && !hasRoute(map.cells, ends->first, ends->second, prm.clearance)) {
+    // Trees may close the gaps that buildings leave; buildings alone cannot (placeBuildings).
+    f.obstacle = buildings;
+    map.cells = encodeHeights(f, prm, tall);
+    ends = findEndpoints(map.cells);
+  }
   map.start = ends->first;
   map.goal = ends->second;
   return map;

@@ -64,6 +64,7 @@ bool MissionRunner::step() {
   const auto cout = convoy_.step(cin);
   convoy_state_ = cout.state;
   last_plan_ = cout.plan;
+  changed_cells_ = cout.changed_cells;
   trajectory_.push_back(convoy_state_.pose);
   reports_prev_ = std::move(reports);
   const auto t2 = SteadyClock::now();

@@ -25,6 +25,7 @@ MissionParams missionParams(const Config& c) {
   p.v_I = c.getDouble("intruders.v_I");
   p.wander_turn = c.getDouble("intruders.wander_turn");
   p.belief.unknown = unknownPolicyFrom(c.getString("planner.unknown"));
+  p.belief.danger_model = dangerModelFrom(c.getString("planner.danger_model"));
   p.belief.danger_radius = c.getDouble("planner.danger_radius");
   p.belief.danger_hysteresis = static_cast<int>(c.getInt("planner.danger_hysteresis"));
   p.belief.intruder_memory = c.getInt("planner.intruder_memory");

@@ -36,6 +36,8 @@ void World::score(long tick, const RobotState& convoy, const std::vector<RobotSt
   scoreConvoyPath(convoy.pose);
   scoreSightings(convoy, scouts);
   scoreFormation(convoy.pose, scouts);
+  metrics_.final_states.assign(1, convoy);
+  metrics_.final_states.insert(metrics_.final_states.end(), scouts.begin(), scouts.end());
 }
 
 void World::scoreConvoyPath(const Pose& convoy) {

@@ -14,12 +14,16 @@
 
 int main(int argc, char** argv) {
   int runs = 5;
+  std::vector<std::string> sets;  // e.g. planner.danger_model=paper
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--runs" && i + 1 < argc)
       runs = std::max(1, std::stoi(argv[++i]));
+    else if (a == "--set" && i + 1 < argc)
+      sets.push_back(argv[++i]);
     else if (a == "--help" || a == "-h") {
-      std::cout << "escort-bench-mission [--runs N]: N default missions (seeds 1..N) in one process;\n"
+      std::cout << "escort-bench-mission [--runs N] [--set key=value]...: N default missions (seeds 1..N) in one\n"
+                   "process, with the keys set;\n"
                    "prints the median wall time, peak RSS and a per-tick breakdown as JSON.\n";
       return 0;
     } else {
@@ -33,6 +37,7 @@ int main(int argc, char** argv) {
   int reached = 0;
   for (int r = 1; r <= runs; ++r) {
     escort::Config c;
+    for (const auto& kv : sets) c.set(kv);
     c.set("mission.seed", std::to_string(r));
     const auto t0 = std::chrono::steady_clock::now();
     escort::MissionRunner m(c);

@@ -1,6 +1,8 @@
 // escort-bench-planner: D* Lite repairs against A* from scratch, on the per-tick cost changes of
 // real missions (MissionRunner): the default mission (250 x 1000, 8 scouts, 15 intruders), the same
-// with pessimistic unknown cells, and a 1000 x 4000 mission. At every tick, A* plans from scratch
+// with pessimistic unknown cells, the same with the paper's danger model (planner.danger_model paper:
+// the 8-bit distance transform of the intruders in view, which changes many cells a tick), and a
+// 1000 x 4000 mission. At every tick, A* plans from scratch
 // on the very CostGrid D* Lite has just repaired, from the same cell; both costs are compared.
 // The last line of output is one JSON object.
 #include <algorithm>
@@ -18,8 +20,10 @@ using SteadyClock = std::chrono::steady_clock;
 
 namespace {
 
-nlohmann::ordered_json runMission(int width, int height, const std::string& unknown, std::uint64_t seed) {
+nlohmann::ordered_json runMission(int width, int height, const std::string& unknown, std::uint64_t seed,
+                                  const std::string& danger_model = "bounded") {
   Config c;
+  c.set("planner.danger_model", danger_model);
   c.set("map.width", std::to_string(width));
   c.set("map.height", std::to_string(height));
   c.set("planner.unknown", unknown);
@@ -28,11 +32,13 @@ nlohmann::ordered_json runMission(int width, int height, const std::string& unkn
   MissionRunner m(c);
   std::vector<double> repair_ms;
   double total_d = 0, total_a = 0, first_plan_ms = 0;
-  std::size_t mismatches = 0, changed = 0, compared = 0;
+  std::size_t mismatches = 0, changed = 0, compared = 0, changed_ticks = 0;
   while (!m.finished()) {
     m.step();
     const auto& plan = m.lastPlan();
     const double d_ms = m.convoy().timing().planning_us / 1000.0;
+    changed += m.changedCells();
+    changed_ticks += m.changedCells() > 0;
     if (plan.status != PlanStatus::OK) continue;  // the convoy backs out of a margin: nothing to compare
     const auto t0 = SteadyClock::now();
     const auto a = aStar(m.convoy().belief().costs(), plan.path.front(), m.convoy().goal());
@@ -50,7 +56,6 @@ nlohmann::ordered_json runMission(int width, int height, const std::string& unkn
       std::fprintf(stderr, "  %dx%d %s tick %ld: repair %.3f ms, A* %.3f ms\n", width, height, unknown.c_str(),
                    m.tick(), d_ms, a_ms);
   }
-  (void)changed;
   std::sort(repair_ms.begin(), repair_ms.end());
   auto pct = [&](double p) {
     return repair_ms.empty()
@@ -60,6 +65,7 @@ nlohmann::ordered_json runMission(int width, int height, const std::string& unkn
   nlohmann::ordered_json j;
   j["map"] = std::to_string(width) + "x" + std::to_string(height);
   j["unknown"] = unknown;
+  j["danger_model"] = danger_model;
   j["ticks"] = m.tick();
   j["outcome"] = toString(m.world().metrics().outcome);
   j["first_plan_ms"] = first_plan_ms;
@@ -69,6 +75,8 @@ nlohmann::ordered_json runMission(int width, int height, const std::string& unkn
   j["total_astar_ms"] = total_a;
   j["ratio_vs_astar"] = total_d > 0 ? total_a / total_d : 0.0;
   j["ticks_compared"] = compared;
+  j["changed_cells_per_tick"] = m.tick() > 0 ? static_cast<double>(changed) / m.tick() : 0.0;
+  j["ticks_with_changes"] = changed_ticks;
   j["cost_mismatches"] = mismatches;
   // The planner's state per cell: the belief layers, the cost grid and D* Lite (heap included).
   j["bytes_per_cell"] = m.convoy().plannerBytesPerCell();
@@ -78,7 +86,7 @@ nlohmann::ordered_json runMission(int width, int height, const std::string& unkn
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool large = true, pessimistic = true;
+  bool large = true, pessimistic = true, paper = true;
   std::uint64_t seed = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -86,10 +94,12 @@ int main(int argc, char** argv) {
       large = false;
     else if (a == "--no-pessimistic")
       pessimistic = false;
+    else if (a == "--no-paper")
+      paper = false;
     else if (a == "--seed" && i + 1 < argc)
       seed = std::stoull(argv[++i]);
     else if (a == "--help" || a == "-h") {
-      std::cout << "escort-bench-planner [--seed N] [--no-large] [--no-pessimistic]\n"
+      std::cout << "escort-bench-planner [--seed N] [--no-large] [--no-pessimistic] [--no-paper]\n"
                    "D* Lite repair vs A* from scratch on real missions' per-tick cost changes; the last\n"
                    "line is a JSON object (top level: the default mission).\n";
       return 0;
@@ -105,6 +115,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "escort-bench-planner: the same, pessimistic unknown cells ...\n");
     j["pessimistic"] = runMission(250, 1000, "pessimistic", seed);
     ok = ok && j["pessimistic"]["cost_mismatches"] == 0;
+  }
+  if (paper) {
+    std::fprintf(stderr, "escort-bench-planner: the same, the paper's danger model ...\n");
+    j["paper"] = runMission(250, 1000, "optimistic", seed, "paper");
+    ok = ok && j["paper"]["cost_mismatches"] == 0;
   }
   if (large) {
     std::fprintf(stderr, "escort-bench-planner: 1000x4000 mission ...\n");

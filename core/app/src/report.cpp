@@ -1,6 +1,7 @@
 #include "escort/app/report.hpp"
 
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "escort/app/config_file.hpp"
@@ -32,6 +33,13 @@ std::string reportJson(const MissionMetrics& m, const Config& config, std::uint6
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(m.trajectory_digest));
   j["trajectory_digest"] = hex;
+  // Where each robot ended (by id; 0 the convoy), e.g. to find it on a picture; none before a tick.
+  if (!m.final_states.empty()) {
+    std::map<int, const Pose*> by_id;
+    for (const auto& s : m.final_states) by_id[s.id] = &s.pose;
+    auto& fp = j["final_poses"] = nlohmann::ordered_json::object();
+    for (const auto& [id, p] : by_id) fp[std::to_string(id)] = {{"x", p->x}, {"y", p->y}, {"heading", p->heading}};
+  }
   j["config"] = nlohmann::ordered_json::parse(configJson(config));
   auto& rj = j["rejected"] = nlohmann::ordered_json::object();
   for (const auto& [topic, reasons] : rejected)

@@ -6,6 +6,7 @@
 
 #include "escort/core/belief_map.hpp"
 #include "escort/core/intruder_layer.hpp"
+#include "escort/core/mission_params.hpp"
 #include "escort/core/terrain.hpp"
 
 using namespace escort;
@@ -148,4 +149,79 @@ TEST(BeliefMap, regionUpdatedDangerEqualsAFullDistanceTransform) { expectRegionD
 // 40 walkers in a small map: windows hold more than 12 intruders, so OpenCV does the transform.
 TEST(BeliefMap, regionUpdatedDangerEqualsAFullDistanceTransformWithCrowds) {
   expectRegionDangerMatchesFullTransform(40);
+}
+
+namespace {
+// The paper model by brute force: on sensed cells 255 - min(255, round(distance to the nearest
+// intruder in view)); on unsensed cells 0 (optimistic) or 255 (pessimistic).
+void expectPaperDangerIsBruteForce(int walker_count, UnknownPolicy unknown) {
+  BeliefParams p = params(unknown);
+  p.danger_model = DangerModel::PAPER;
+  const int w = 70, h = 300;  // taller than the transform's 255-cell reach
+  BeliefMap b(w, h, p);
+  std::mt19937 rng(5);
+  std::vector<std::pair<double, double>> walkers;
+  for (int i = 0; i < walker_count; ++i) walkers.push_back({rng() % w + 0.5, rng() % h + 0.5});
+  for (long t = 0; t < 40; ++t) {
+    std::vector<std::uint32_t> cells;
+    std::vector<std::uint8_t> values;
+    for (int k = 0; k < 300; ++k) cells.push_back(rng() % (w * h)), values.push_back(encodeStreet(0.3));
+    b.applyPatch(cells, values);
+    std::vector<IntruderSighting> seen;
+    std::vector<Cell> in_view;
+    for (std::size_t i = 0; i < walkers.size(); ++i) {
+      auto& [x, y] = walkers[i];
+      x = std::clamp(x + static_cast<int>(rng() % 3) - 1, 0.5, w - 0.5);
+      y = std::clamp(y + static_cast<int>(rng() % 3) - 1, 0.5, h - 0.5);
+      if (rng() % 2) seen.push_back({static_cast<int>(i), x, y}), in_view.push_back(cellAt(x, y));
+    }
+    b.applySightings(t, seen);
+    b.update(t + 1);  // at tick t + 1 the sightings of t are the latest reports': in view, no older one
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const auto i = static_cast<std::size_t>(y * w + x);
+        double best = 1e9;
+        for (const auto& c : in_view) best = std::min(best, std::hypot(x - c.x, y - c.y));
+        const int sensed = 255 - static_cast<int>(std::min(255.0, std::round(best)));
+        const int expect = b.known(i) ? sensed : (unknown == UnknownPolicy::PESSIMISTIC ? 255 : 0);
+        ASSERT_EQ(b.costs().get(i).danger, expect) << x << "," << y << " tick " << t;
+      }
+  }
+}
+}  // namespace
+
+TEST(BeliefMap, paperDangerIsTheTransformOfTheIntrudersInViewOnSensedCells) {
+  expectPaperDangerIsBruteForce(4, UnknownPolicy::OPTIMISTIC);
+  expectPaperDangerIsBruteForce(4, UnknownPolicy::PESSIMISTIC);
+}
+
+TEST(BeliefMap, paperDangerIsTheTransformOfTheIntrudersInViewWithCrowds) {
+  expectPaperDangerIsBruteForce(40, UnknownPolicy::OPTIMISTIC);
+}
+
+TEST(BeliefMap, paperDangerForgetsAnIntruderOutOfViewAndBoundedRemembersIt) {
+  BeliefParams p = params();
+  p.intruder_memory = 60;
+  BeliefMap bounded(40, 40, p);
+  p.danger_model = DangerModel::PAPER;
+  BeliefMap paper(40, 40, p);
+  std::vector<std::uint32_t> all(40 * 40);
+  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  const std::vector<std::uint8_t> street(all.size(), encodeStreet(0.5));
+  for (auto* b : {&bounded, &paper}) {
+    b->applyPatch(all, street);
+    b->applySightings(10, {{1, 20.5, 20.5}});
+    b->update(10);
+  }
+  const auto at = static_cast<std::size_t>(20 * 40 + 25);  // 5 cells away
+  EXPECT_EQ(paper.costs().get(at).danger, 250);
+  EXPECT_GT(bounded.costs().get(at).danger, 0);
+  for (auto* b : {&bounded, &paper}) b->update(11);  // the sighting of 10 is still the latest
+  EXPECT_EQ(paper.costs().get(at).danger, 250);
+  for (auto* b : {&bounded, &paper}) b->update(12);  // not seen at 11: out of view
+  EXPECT_EQ(paper.costs().get(at).danger, 0);
+  EXPECT_GT(bounded.costs().get(at).danger, 0);
+  EXPECT_TRUE(paper.intrudersInView(12).empty());
+  EXPECT_EQ(bounded.intrudersInView(12).size(), 0u);  // remembered, but not in view either
+  EXPECT_EQ(bounded.knownIntruders().size(), 1u);
 }

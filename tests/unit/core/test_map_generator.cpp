@@ -76,3 +76,42 @@ TEST(MapGenerator, perlinIsSmoothAndBounded) {
     EXPECT_LT(std::abs(perlin(i * 0.037 + 0.001, i * 0.011, 3) - v), 0.02);
   }
 }
+
+TEST(MapGenerator, withoutTheMainStreetTheMapDiffersAndStillHasARoute) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    MapGeneratorParams p;
+    p.seed = seed;
+    const auto with = generateMap(p);
+    p.main_street = false;
+    const auto m = generateMap(p);
+    EXPECT_NE(digest(m.cells), digest(with.cells)) << "seed " << seed;
+    EXPECT_FALSE(isObstacle(m.at(m.start)));
+    EXPECT_FALSE(isObstacle(m.at(m.goal)));
+    EXPECT_FALSE(isStreet(m.at(m.start))) << "seed " << seed << ": no street reaches the start edge";
+    EXPECT_EQ(m.start.y, 0);
+    EXPECT_EQ(m.goal.y, 999);
+    EXPECT_TRUE(hasRoute(m.cells, m.start, m.goal, p.clearance)) << "seed " << seed;
+  }
+  MapGeneratorParams p;
+  p.main_street = false;
+  EXPECT_EQ(generateMap(p).cells, generateMap(p).cells);  // still deterministic
+}
+
+TEST(MapGenerator, withoutTheMainStreetDenseTreesStillLeaveARoute) {
+  // Trees may close every way between buildings; the generator then drops them.
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    MapGeneratorParams p;
+    p.seed = seed;
+    p.main_street = false;
+    p.tree_density = 0.05;
+    const auto m = generateMap(p);
+    EXPECT_TRUE(hasRoute(m.cells, m.start, m.goal, p.clearance)) << "seed " << seed;
+  }
+}
+
+TEST(MapGenerator, mainStreetComesFromTheConfig) {
+  Config c;
+  EXPECT_TRUE(mapGeneratorParams(c).main_street);
+  c.set("map.main_street=false");
+  EXPECT_FALSE(mapGeneratorParams(c).main_street);
+}

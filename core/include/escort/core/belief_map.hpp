@@ -7,10 +7,16 @@
 ///   Unknown cells are optimistic (flat intruder-free street, the paper's choice) or pessimistic
 ///   (off-street at full danger) by planner.unknown.
 /// - Known intruders with the tick each was last seen; forgotten planner.intruder_memory ticks later.
-/// - Danger layer: D = max(0, 1 - dt / R) from the exact Euclidean distance transform (OpenCV) of
-///   the known intruder positions, R = planner.danger_radius. A moving intruder changes only the
-///   discs of radius R around where it was and where it is, so only those windows are recomputed;
-///   it is redrawn once it has moved planner.danger_hysteresis cells.
+/// - Danger layer, by planner.danger_model (cost_grid.hpp has both formulas):
+///   - bounded (default): D = max(0, 1 - dt / R) from the exact Euclidean distance transform (OpenCV)
+///     of the known intruder positions, R = planner.danger_radius. A moving intruder changes only the
+///     discs of radius R around where it was and where it is, so only those windows are recomputed;
+///     it is redrawn once it has moved planner.danger_hysteresis cells. It spreads into unsensed
+///     ground too.
+///   - paper (section III.A.2, Fig. 12 c-d): the 8-bit distance transform of the intruders in view
+///     only (sighted at the latest reports' tick or later: no memory), D = (255 - dt8) / 255,
+///     on sensed cells only; unsensed cells are as planner.unknown says. Every cell within 255
+///     cells of an intruder may change when one moves.
 /// - Obstacles inflated by convoy.size (Euclidean), with a per-cell count of obstacles in range so
 ///   that any change of a cell can be undone exactly.
 ///
@@ -28,6 +34,9 @@ namespace escort {
 /// @brief How unknown cells are costed (planner.unknown).
 enum class UnknownPolicy { OPTIMISTIC, PESSIMISTIC };
 
+/// @brief Which intruder danger the planner uses (planner.danger_model; cost_grid.hpp).
+enum class DangerModel { BOUNDED, PAPER };
+
 /// @brief A sighted intruder (cells).
 struct IntruderSighting {
   int id = 0;
@@ -38,10 +47,11 @@ struct IntruderSighting {
 /// @brief The parameters of a belief map.
 struct BeliefParams {
   UnknownPolicy unknown = UnknownPolicy::OPTIMISTIC;
-  double danger_radius = 30;  ///< R, cells
-  int inflation = 2;          ///< convoy.size, cells
-  long intruder_memory = 60;  ///< ticks
-  int danger_hysteresis = 2;  ///< cells an intruder moves before the danger layer follows it
+  double danger_radius = 30;                        ///< R, cells
+  int inflation = 2;                                ///< convoy.size, cells
+  long intruder_memory = 60;                        ///< ticks
+  int danger_hysteresis = 2;                        ///< cells an intruder moves before the danger layer follows it
+  DangerModel danger_model = DangerModel::BOUNDED;  ///< bounded: the fields above; paper: none of them
   CostWeights weights;
 };
 
@@ -74,8 +84,14 @@ class BeliefMap {
   std::uint8_t terrain(std::size_t i) const { return terrain_.at(i); }
   const Grid<std::uint8_t>& terrainLayer() const { return terrain_; }
   const Grid<std::uint8_t>& knownMask() const { return known_; }
-  /// @brief Danger of a cell in [0, 1] (the 1/255-quantised value the planner uses).
+  /// @brief Danger of a cell in [0, 1] (the 1/255-quantised value of the layer; the planner reads
+  /// it on sensed cells, and on unsensed ones too under the bounded model with optimistic unknowns).
   double danger(std::size_t i) const { return danger_.at(i) / 255.0; }
+  /// @brief The danger layer, 255 * D a cell, before the paper model's mask of sensed cells.
+  const Grid<std::uint8_t>& dangerLayer() const { return danger_; }
+  /// @brief The cells of the intruders in view at @p tick: sighted at tick - 1 (the scouts' reports
+  /// of the tick before, the lockstep latency) or later. What the paper model draws.
+  std::vector<Cell> intrudersInView(long tick) const;
   bool inflated(std::size_t i) const { return obstacles_near_.at(i) > 0; }
   /// @brief Known intruders: id -> (cell, tick last seen).
   struct Known {
@@ -106,6 +122,8 @@ class BeliefMap {
   }
   void addObstacle(Cell c, int delta);
   void recomputeDanger(int x0, int y0, int x1, int y1);
+  void updatePaper(long tick);  // update() under the paper model
+  void recomputePaperDanger(const std::vector<Cell>& before);
 
   BeliefParams params_;
   Grid<std::uint8_t> terrain_, known_;
@@ -117,11 +135,14 @@ class BeliefMap {
   std::map<int, Cell> drawn_;                // intruder cells the danger layer currently shows
   std::vector<Cell> disc_;                   // offsets within the inflation radius
   std::vector<std::uint8_t> danger_levels_;  // danger level of each squared distance below R^2
+  std::vector<Cell> paper_drawn_;            // the paper model's sources, sorted (x, y)
   CostGrid costs_;
   std::size_t known_count_ = 0;
 };
 
 /// @brief Parses planner.unknown. @throws ConfigError on another value.
 UnknownPolicy unknownPolicyFrom(const std::string& s);
+/// @brief Parses planner.danger_model. @throws ConfigError on another value.
+DangerModel dangerModelFrom(const std::string& s);
 
 }  // namespace escort

@@ -10,8 +10,15 @@
 ///
 /// - w_d, w_g, w_dt, w_t: weights.distance, .gradient, .distance_transform, .traversability;
 /// - T(v) traversability: 0 street, 1 off-street;
-/// - D(v) intruder danger in [0, 1]: max(0, 1 - dt(v) / R), dt the Euclidean distance transform of
-///   the known intruders and R planner.danger_radius, quantised to 1/255 steps;
+/// - D(v) intruder danger in [0, 1], quantised to 1/255 steps, by planner.danger_model:
+///   - bounded (default): max(0, 1 - dt(v) / R), dt the Euclidean distance transform of the known
+///     intruders (remembered planner.intruder_memory ticks) and R planner.danger_radius, on every
+///     cell, sensed or not (optimistic unknown ground);
+///   - paper (section III.A.2, Fig. 12 c-d): (255 - dt8(v)) / 255 on sensed cells, dt8 = min(255,
+///     round(dt)) the 8-bit distance transform of the intruders in view (sighted at the latest
+///     reports' tick, no memory): the darker the transform, the dearer the cell, 2x the distance
+///     term at an intruder with w_dt = 1, nothing from 254.5 cells away on; 0 on unsensed cells
+///     (optimistic), 1 (pessimistic);
 /// - H height in levels 0..127 (the paper's 7 bits of height); the gradient term |H(v) - H(u)| is the
 ///   slope times the step length, and is 0 when u or v is unknown (unknown ground is flat);
 /// - blocked: a known obstacle, or within convoy.size cells (Euclidean) of one (inflation).

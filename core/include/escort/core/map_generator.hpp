@@ -2,7 +2,9 @@
 /// @file map_generator.hpp
 /// @brief Seeded terrain like the paper's Fig. 1-2 (section V): a random street network,
 /// rectangular buildings, small tree clusters, Perlin-noise heights, start and goal on the
-/// opposite short edges, and a guaranteed traversable route between them.
+/// opposite short edges, and a guaranteed traversable route between them: the main street, or
+/// without it (map.main_street false) the cross streets, which span the map, and the gaps the
+/// buildings keep between them; when trees close every way the map is made without its trees.
 #include <cstdint>
 
 #include "escort/core/config.hpp"
@@ -20,6 +22,7 @@ struct MapGeneratorParams {
   double tree_density = 0.0015;    ///< tree clusters per cell
   int clearance = 2;               ///< the route is guaranteed for a robot of this radius, cells
   double noise_scale = 90;         ///< Perlin feature size, cells
+  bool main_street = true;         ///< a street from start to goal (the paper's maps seem to have one)
 };
 
 /// @brief Generates a map. Deterministic: equal params give equal bytes on every platform.

@@ -69,6 +69,8 @@ class MissionRunner {
   /// @brief The convoy's whole plan of the last tick.
   PlanResult lastPlan() const { return convoy_.fullPlan(); }
   const TickBreakdown& breakdown() const { return breakdown_; }
+  /// @brief Cells whose planning cost changed in the last tick (what D* Lite repaired).
+  std::size_t changedCells() const { return changed_cells_; }
   const std::map<int, ScoutBrain>& scouts() const { return scouts_; }
 
  private:
@@ -84,6 +86,7 @@ class MissionRunner {
   std::vector<Pose> trajectory_;
   PlanResult last_plan_;
   TickBreakdown breakdown_;
+  std::size_t changed_cells_ = 0;
   long tick_ = 0;
 };
 

@@ -49,6 +49,7 @@ struct MissionMetrics {
   std::map<int, long> scout_contacts_per_scout;
   FormationStats formation;
   std::uint64_t trajectory_digest = kFnv1aBasis;  ///< FNV-1a of the convoy's positions (1e-6)
+  std::vector<RobotState> final_states;           ///< the robots at the last tick scored, convoy first
 };
 
 /// @brief The world: terrain, intruders, clock, score.
