@@ -9,6 +9,8 @@ seed_base: 1            # repeat r runs seed 1 + r: every cell sees the same 100
 fixed:
   map.width: 250        # section V: random maps of 250 x 1000
   map.height: 1000
+  map.main_street: true # the generator's main street start -> goal, as the paper's maps seem to have (Fig. 2,
+                        # 12 a): without it the convoy leaves the streets at once and street deviations say less
   convoy.v_convoy: 1
   convoy.r_convoy: 15
   scout.v_scout: 3

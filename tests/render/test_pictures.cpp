@@ -109,7 +109,7 @@ TEST(Pictures, mp4IsWrittenOrRefusedWithAClearMessage) {
     ASSERT_TRUE(cap.isOpened());
     cv::Mat f;
     EXPECT_TRUE(cap.read(f));
-    EXPECT_EQ(f.cols, PanelLayout{120, 300}.width());
+    EXPECT_EQ(f.cols, (PanelLayout{120, 300}.width()));
   }
   for (const auto& f : {mp4, log}) std::filesystem::remove(f);
 }

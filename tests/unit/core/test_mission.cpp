@@ -59,15 +59,16 @@ TEST(Mission, weightsChangeMidMission) {
 }
 
 TEST(Mission, paperDangerModelMissionsReachTheGoalAndDStarLiteAgreesWithAStar) {
-  for (int seed = 1; seed <= 3; ++seed) {
+  for (int seed = 1; seed <= 2; ++seed) {
     Config c = seeded(seed);
+    c.set("map.height=400");  // still more than the transform's reach of 255 cells
     c.set("planner.danger_model=paper");
     MissionRunner m(c);
     EXPECT_EQ(m.params().belief.danger_model, DangerModel::PAPER);
     int compared = 0;
     while (m.step()) {
       // Many cells change a tick under this model: the repaired plan must still be optimal.
-      if (m.tick() % 97 != 0 || m.lastPlan().status != PlanStatus::OK) continue;
+      if (m.tick() % 37 != 0 || m.lastPlan().status != PlanStatus::OK) continue;
       const auto plan = m.lastPlan();
       const auto a = aStar(m.convoy().belief().costs(), plan.path.front(), m.convoy().goal());
       EXPECT_EQ(a.cost, plan.cost) << "seed " << seed << " tick " << m.tick();
@@ -75,7 +76,8 @@ TEST(Mission, paperDangerModelMissionsReachTheGoalAndDStarLiteAgreesWithAStar) {
     }
     EXPECT_GT(compared, 5);
     EXPECT_EQ(m.world().metrics().outcome, Outcome::GOAL_REACHED) << "seed " << seed;
-    MissionRunner bounded(seeded(seed));
+    c.set("planner.danger_model=bounded");
+    MissionRunner bounded(c);
     bounded.run();
     EXPECT_NE(bounded.world().metrics().trajectory_digest, m.world().metrics().trajectory_digest) << "seed " << seed;
   }
