@@ -8,8 +8,10 @@ seed_base: 1            # repeat r runs seed 1 + r: every cell sees the same 100
 fixed:
   map.width: 250        # section V: random maps of 250 x 1000
   map.height: 1000
-  map.main_street: true # the generator's main street start -> goal, as the paper's maps seem to have (Fig. 2,
-                        # 12 a): without it the convoy leaves the streets at once and street deviations say less
+  map.main_street: true # a street joins start and goal (the generator's default; the paper does not say): with
+                        # street preference the convoy can then keep to streets, as Fig. 22 reports; without one
+                        # every route crosses off-street blocks (seeds 1-6, w_t 4: 2-7 deviations against 0-4,
+                        # paths up to 2x longer) and the deviations measure the map more than the planner
   convoy.v_convoy: 1
   convoy.r_convoy: 15
   scout.r_scout: 30
