@@ -1,11 +1,12 @@
 # escort: the two quick-start commands.
 #   make demo   installs what is missing, builds, and runs a default mission on this machine
 #   make test   installs what is missing, builds, and runs every test (ctest)
+#   make chaos  the chaos loop: 20 missions with random outside kills and stops (tests/chaos/test_chaos.sh)
 BUILD ?= build
 JOBS  ?= $(shell nproc)
 CTEST_ARGS ?=
 
-.PHONY: all deps configure build test demo bench clean format
+.PHONY: all deps configure build test demo bench chaos clean format
 
 all: build
 
@@ -23,6 +24,10 @@ test: build
 
 demo: build
 	@scripts/demo.sh $(BUILD)
+
+# ESCORT_CHAOS_MISSIONS, ESCORT_CHAOS_SEED, ... (see the script) change the loop.
+chaos: build
+	@ESCORT_BIN=$(abspath $(BUILD))/bin ESCORT_DOMAIN=$${ESCORT_DOMAIN:-142} tests/chaos/test_chaos.sh
 
 bench: build
 	@for b in $(BUILD)/bin/escort-bench-*; do echo "== $$b"; $$b || exit 1; done

@@ -104,6 +104,7 @@ bool ConvoyApp::onClock(const msg::Clock& clock) {
     return finished_ = true;
   }
   if (last_tick_ != msg::HELLO_TICK && clock.tick() <= last_tick_) return false;
+  if (last_tick_ == msg::HELLO_TICK && clock.tick() > 0) team_.patches().countFromFirst();  // joined late
   // Reports outside the tick window of this clock are rejected and dropped: the inbox stays bounded.
   team_.advance(clock.tick());
   const auto k = clock.tick();
@@ -200,6 +201,8 @@ void ConvoyApp::tryRelay(bool give_up) {
   for (int id : team_.takeDead()) dead_.insert(id);
   msg::TeamPoses m;
   m.tick(relay_->tick);
+  m.patches_sent(team_.patches().sent());
+  m.patches_received(team_.patches().received());
   m.poses().push_back(wire::toMsg(state_, relay_->tick));
   for (int id : relay_->scouts) {
     const auto it = latest_.find(id);

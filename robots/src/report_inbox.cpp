@@ -34,4 +34,24 @@ void ReportInbox::purge(std::uint64_t lo, std::uint64_t hi) {
   std::erase_if(inbox_, [&](const auto& e) { return e.first.second < lo || e.first.second > hi; });
 }
 
+void PatchCounter::count(const Guid& writer, std::uint64_t seq) {
+  auto [it, fresh] = writers_.try_emplace(writer, Writer{seq, seq, 0});
+  auto& w = it->second;
+  w.first = std::min(w.first, seq);
+  w.last = std::max(w.last, seq);
+  ++w.received;
+}
+
+std::uint64_t PatchCounter::sent() const {
+  std::uint64_t n = 0;
+  for (const auto& [guid, w] : writers_) n += w.last + 1 - (from_first_ ? w.first : 0);
+  return n;
+}
+
+std::uint64_t PatchCounter::received() const {
+  std::uint64_t n = 0;
+  for (const auto& [guid, w] : writers_) n += w.received;
+  return n;
+}
+
 }  // namespace escort::robots

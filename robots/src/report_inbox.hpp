@@ -1,6 +1,8 @@
 #pragma once
 /// @file report_inbox.hpp
 /// @brief The scouts' reports, buffered by (scout, tick) until the convoy fuses them.
+#include <fastdds/rtps/common/Guid.h>
+
 #include <cstdint>
 #include <map>
 #include <utility>
@@ -33,6 +35,29 @@ class ReportInbox {
     std::vector<IntruderSighting> sightings;
   };
   std::map<std::pair<int, std::uint64_t>, Slot> inbox_;
+};
+
+/// @brief The scouts' reports counted against each writer's sequence numbers (Report.seq: 0, 1, 2,
+/// ... per writer), issue 14. A report is known to be sent once it or a later one of its writer
+/// arrived: sent() is, per writer, its highest seq received + 1 (counted from its first report
+/// received after countFromFirst()); reports after a writer's last one received are not known.
+class PatchCounter {
+ public:
+  using Guid = eprosima::fastrtps::rtps::GUID_t;
+  /// @brief The report @p seq of @p writer arrived (a valid one, from the writer holding its id).
+  void count(const Guid& writer, std::uint64_t seq);
+  /// @brief For a convoy that joined a running mission: each writer counts from the first report
+  /// received, since the ones before were written while nobody listened here.
+  void countFromFirst() { from_first_ = true; }
+  std::uint64_t sent() const;
+  std::uint64_t received() const;
+
+ private:
+  struct Writer {
+    std::uint64_t first = 0, last = 0, received = 0;
+  };
+  std::map<Guid, Writer> writers_;
+  bool from_first_ = false;
 };
 
 }  // namespace escort::robots

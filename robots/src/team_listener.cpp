@@ -58,9 +58,16 @@ void TeamListener::takePoses(fdds::DataReader* reader) {
   }
 }
 
+// Counted when it comes from the writer holding its id, stale or not: a report outside the tick
+// window (a stalled scout's) arrived all the same.
 wire::Reason TeamListener::admit(const msg::Report& m, const eprosima::fastrtps::rtps::GUID_t& writer) {
-  if (auto r = window_.check(m.tick()); r != wire::Reason::OK) return r;
-  return identity_.claim(m.robot_id(), writer);
+  if (auto r = window_.check(m.tick()); r != wire::Reason::OK) {
+    if (identity_.check(m.robot_id(), writer) == wire::Reason::OK) patches_.count(writer, m.seq());
+    return r;
+  }
+  auto r = identity_.claim(m.robot_id(), writer);
+  if (r == wire::Reason::OK) patches_.count(writer, m.seq());
+  return r;
 }
 
 // Nothing may escape into Fast DDS's thread: a failure goes to the main thread through the link.
@@ -113,9 +120,11 @@ void TeamListener::takeReports(fdds::DataReader* reader) {
 void TeamListener::on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) {
   PeerWatch::on_liveliness_changed(reader, status);
   // The ids of a participant whose pose writer is lost or gone are free again (a restart, a rejoin).
-  if (status.not_alive_count_change > 0 || status.alive_count_change < 0)
-    identity_.release(eprosima::fastrtps::rtps::iHandle2GUID(status.last_publication_handle));
-  if (status.not_alive_count_change <= 0 || !link_) return;
+  const bool dead = status.not_alive_count_change > 0 || status.alive_count_change < 0;
+  if (dead) identity_.release(eprosima::fastrtps::rtps::iHandle2GUID(status.last_publication_handle));
+  // A writer gone while alive (its participant dropped first) is a death too: else the relay would
+  // wait report_wait_s for a scout that cannot report.
+  if (!dead || !link_) return;
   deaths_pending_ = true;
   link_->notify();
 }

@@ -11,6 +11,7 @@
 #include "escort/msg/escort.h"
 #include "escort/wire/validate.hpp"
 #include "escort/wire/watch.hpp"
+#include "report_inbox.hpp"
 #include "robot_link.hpp"
 
 namespace escort::robots {
@@ -32,6 +33,8 @@ class TeamListener : public wire::PeerWatch {
   /// [tick - kReportsBehind, tick + kReportsAhead] are rejected from now on.
   void advance(std::uint64_t tick) { window_.advance(tick); }
   static constexpr std::uint64_t kReportsBehind = 64, kReportsAhead = 64;
+  /// @brief With the link's lock held: the reports counted so far (issue 14).
+  PatchCounter& patches() { return patches_; }
   /// @brief With the link's lock held (the main thread): rethrows a failed take of escort/pose,
   /// then handles the deaths seen since the last call.
   void handleDeaths();
@@ -50,6 +53,7 @@ class TeamListener : public wire::PeerWatch {
   RobotLink* link_ = nullptr;
   wire::IdentityTable identity_;
   wire::TickWindow window_{kReportsBehind, kReportsAhead};  // under the link's lock
+  PatchCounter patches_;                                    // under the link's lock
   eprosima::fastdds::dds::DataReader* report_reader_ = nullptr;
   Reports reports_;
   std::function<void()> deaths_;

@@ -18,3 +18,10 @@ add_test(NAME test_orphans COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_orphans
 set_tests_properties(test_orphans PROPERTIES
   ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_DOMAIN=76;ESCORT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   TIMEOUT 300 LABELS chaos RUN_SERIAL TRUE)
+
+# The chaos loop (issue 14), CI-sized: 3 free-running missions with random outside SIGKILLs and
+# SIGSTOPs (about 60 s); `make chaos` runs the full loop of 20.
+add_test(NAME test_chaos COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_chaos.sh)
+set_tests_properties(test_chaos PROPERTIES
+  ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_DOMAIN=140;ESCORT_SOURCE_DIR=${PROJECT_SOURCE_DIR};ESCORT_CHAOS_MISSIONS=3;ESCORT_CHAOS_HEIGHT=400"
+  TIMEOUT 600 LABELS chaos RUN_SERIAL TRUE)

@@ -26,7 +26,7 @@ struct Args {
   std::optional<long long> seed;
   std::optional<int> domain;
   std::optional<double> rate;
-  bool lockstep = false, quiet = false, clean_only = false;
+  bool lockstep = false, quiet = false, clean_only = false, strict = false;
   std::string report_file, picture_file, stats_file, rss_file, map_file, log_dir, sched;
   std::vector<std::string> kills;
   double wall_limit = 600;
@@ -51,6 +51,9 @@ void addOptions(CLI::App& app, Args& a) {
   app.add_option("--stats", a.stats_file, "write tick round-trip statistics (JSON) here");
   app.add_option("--rss", a.rss_file, "write each process's peak resident memory (JSON) here");
   app.add_flag("-q,--quiet", a.quiet, "no progress lines");
+  app.add_flag("--strict", a.strict,
+               "exit 1 when any robot died during the mission (killed, stopped past its lease, crashed), "
+               "even if the convoy reached the goal");
   app.add_option("--wall-limit", a.wall_limit, "seconds after which the launcher stops the mission and exits 1")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -101,6 +104,7 @@ escort::tools::LaunchOptions launchOptions(Args& a) {
   o.map_file = a.map_file;
   o.sched = a.sched;
   o.wall_limit_s = a.wall_limit;
+  o.strict = a.strict;
   o.quiet = a.quiet;
   return o;
 }
@@ -111,8 +115,9 @@ int main(int argc, char** argv) {
   return escort::app::runMain("escort-launch", [&] {
     CLI::App app{
         "escort-launch: run a distributed escort mission on this machine: escort-world, escort-convoy\n"
-        "and N escort-scout processes over Fast DDS. Exit 0 when the convoy reaches the goal, 1 when\n"
-        "the mission ends otherwise or a process fails, 2 on bad input."};
+        "and N escort-scout processes over Fast DDS. Exit 0 when the convoy reaches the goal, whoever\n"
+        "died on the way (--strict: 1 on any death), 1 when the mission ends otherwise or a process\n"
+        "crashes or fails, 2 on bad input."};
     Args args;
     addOptions(app, args);
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;

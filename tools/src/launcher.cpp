@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -19,9 +20,11 @@
 
 #include "escort/app/cli.hpp"
 #include "escort/app/outcome.hpp"
+#include "escort/app/report.hpp"
 #include "escort/core/error.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/take.hpp"
+#include "escort/wire/watch.hpp"
 
 extern char** environ;
 
@@ -85,6 +88,13 @@ std::string describe(int status) {
 }
 
 bool exitedWith(int status, int code) { return WIFEXITED(status) && WEXITSTATUS(status) == code; }
+
+// A signal whose default action dumps core: the process crashed (a defect), it was not killed.
+bool crashed(int status) {
+  constexpr int kCoreSignals[] = {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL, SIGTRAP, SIGSYS, SIGQUIT};
+  return WIFSIGNALED(status) &&
+         std::find(std::begin(kCoreSignals), std::end(kCoreSignals), WTERMSIG(status)) != std::end(kCoreSignals);
+}
 
 /// True when @p c has ended (and is reaped: its status recorded).
 bool reaped(Child& c) {
@@ -300,6 +310,7 @@ void Launcher::killDue() {
     if (c && c->running) {
       ::kill(c->pid, SIGKILL);
       c->killed_by_us = true;
+      c->killed_at = tick_;
       std::printf("killed %s (pid %d) at tick %ld\n", c->name.c_str(), c->pid, tick_);
       std::fflush(stdout);
     }
@@ -323,6 +334,12 @@ void Launcher::reapEnded() {
   for (auto& c : children_) {
     if (!c.running || !reaped(c)) continue;
     if (exitedWith(c.status, 0) || c.killed_by_us || missionFailed(c)) continue;
+    if (c.role != Role::WORLD && WIFSIGNALED(c.status) && !crashed(c.status)) {  // killed from outside
+      c.lost = true;
+      std::printf("%s (pid %d) lost: %s; the mission goes on\n", c.name.c_str(), c.pid, describe(c.status).c_str());
+      std::fflush(stdout);
+      continue;
+    }
     failed_ = true;
     std::printf("%s (pid %d) %s:\n%s", c.name.c_str(), c.pid, describe(c.status).c_str(), tail(c.log, 8).c_str());
     std::fflush(stdout);
@@ -383,14 +400,54 @@ int Launcher::result() const {
     std::printf("escort-world %s; no report. Logs in %s\n", describe(world.status).c_str(), opt_.logs.c_str());
     return world_code == app::kExitOk ? app::kExitFailure : world_code;
   }
+  annotateReport();
   std::ostringstream text;
   text << std::ifstream(opt_.report_file).rdbuf();
   const auto summary = app::reportSummary(text.str());
   std::printf("%s\n", app::outcomeLine(summary).c_str());
+  const bool deaths = tellLosses();
   std::printf("report: %s\n", opt_.report_file.c_str());
   if (!opt_.picture_file.empty()) std::printf("picture: %s\n", opt_.picture_file.c_str());
-  const int code = std::max(world_code, app::exitCodeOf(summary.outcome));
+  int code = std::max(world_code, app::exitCodeOf(summary.outcome));
+  if (opt_.strict && deaths) {
+    std::printf("escort-launch --strict: a robot died; exit 1\n");
+    code = std::max(code, static_cast<int>(app::kExitFailure));
+  }
   return failed_ ? std::max(code, static_cast<int>(app::kExitFailure)) : code;
+}
+
+// Only the launcher knows which deaths it caused: the world saw a lease expire.
+void Launcher::annotateReport() const {
+  std::map<int, long> killed;
+  for (const auto& c : children_)
+    if (c.killed_by_us) killed[c.role == Role::SCOUT ? c.id : 0] = c.killed_at;
+  if (killed.empty()) return;
+  std::ostringstream text;
+  text << std::ifstream(opt_.report_file).rdbuf();
+  try {
+    const auto annotated = app::annotateLost(text.str(), killed, "killed_by_launcher");
+    std::ofstream(opt_.report_file) << annotated << "\n";
+  } catch (const std::exception& e) {
+    std::printf("escort-launch: cannot mark the killed robots in %s: %s\n", opt_.report_file.c_str(), e.what());
+  }
+}
+
+bool Launcher::tellLosses() const {
+  std::ostringstream text;
+  text << std::ifstream(opt_.report_file).rdbuf();
+  std::string line;
+  try {
+    const auto report = nlohmann::json::parse(text.str());
+    for (const auto& e : report.at("robots_lost"))
+      line += (line.empty() ? "" : ", ") + wire::robotParticipantName(e.at("id").get<int>()) + " at tick " +
+              std::to_string(e.at("tick").get<long>()) + " (" + e.at("cause").get<std::string>() + ")";
+  } catch (const std::exception&) {
+    line = "(the report has no readable robots_lost)";
+  }
+  bool died = !line.empty();
+  for (const auto& c : children_) died = died || c.killed_by_us || c.lost;
+  if (!line.empty()) std::printf("lost: %s\n", line.c_str());
+  return died;
 }
 
 }  // namespace escort::tools

@@ -32,6 +32,7 @@ struct LaunchOptions {
   std::map<int, long> kill_at;                               ///< scout id -> tick at which to SIGKILL it
   std::string sched;                                         ///< "batch", "other"; empty: batch in lockstep
   double wall_limit_s = 600;                                 ///< seconds the whole mission may take
+  bool strict = false;                                       ///< exit 1 on any robot's death, goal or not
   bool quiet = false;
 };
 
@@ -47,7 +48,9 @@ struct Child {
   std::filesystem::path log;
   bool running = true;
   bool killed_by_us = false;
-  int status = 0;  ///< its waitpid() status, once it ended
+  long killed_at = -1;  ///< the mission's tick when the launcher SIGKILLed it
+  bool lost = false;    ///< a robot that died of a signal from outside (not a crash): the mission goes on
+  int status = 0;       ///< its waitpid() status, once it ended
   long peak_rss_kb = 0;
 };
 
@@ -88,6 +91,10 @@ class Launcher {
   /// @brief Sends @p sig (0: none) to every running process, then reaps them for at most @p grace.
   void stopAll(int sig, std::chrono::milliseconds grace);
   void cleanShm();
+  /// @brief Marks the robots the launcher killed in the report's robots_lost ("killed_by_launcher").
+  void annotateReport() const;
+  /// @brief The "lost: ..." line of the robots that died, and whether any did.
+  bool tellLosses() const;
   void writeRss() const;
   int result() const;
 

@@ -91,7 +91,35 @@ wire::Reason PoseInbox::checkTeam(const msg::TeamPoses& m, const eprosima::fastr
   if (auto r = wire::validate(m, limits_); r != wire::Reason::OK) return r;
   if (!convoy_ || *convoy_ != writer.guidPrefix) return wire::Reason::WRONG_WRITER;
   if (auto r = team_window_.check(m.tick()); r != wire::Reason::OK) return r;
+  if (patches_from_ == writer.guidPrefix)  // the counts of one convoy never go back
+    if (auto r = patch_gate_.check(m.patches_sent(), m.patches_received()); r != wire::Reason::OK) return r;
   return convoy_gate_->check(m.poses().front());  // a convoy at the goal in one jump is forged
+}
+
+void PoseInbox::takePatches(const msg::TeamPoses& m, const eprosima::fastrtps::rtps::GuidPrefix_t& convoy) {
+  if (patches_from_ != convoy) {
+    patches_base_.sent += patches_last_.sent;
+    patches_base_.received += patches_last_.received;
+    patches_last_ = {};
+    patch_gate_ = {};
+    patches_from_ = convoy;
+  }
+  patch_gate_.accept(m.patches_sent(), m.patches_received());
+  patches_last_ = {m.patches_sent(), m.patches_received()};
+}
+
+app::PatchCounts PoseInbox::patches() {
+  std::lock_guard lock(mutex_);
+  return {patches_base_.sent + patches_last_.sent, patches_base_.received + patches_last_.received};
+}
+
+std::string PoseInbox::takeCause(int id) {
+  std::lock_guard lock(mutex_);
+  const auto it = causes_.find(id);
+  if (it == causes_.end()) return {};
+  auto cause = std::move(it->second);
+  causes_.erase(it);
+  return cause;
 }
 
 void PoseInbox::takeTeam(fdds::DataReader* reader) {
@@ -105,6 +133,7 @@ void PoseInbox::takeTeam(fdds::DataReader* reader) {
           reject(kTeamTopic, r, info.sample_identity.writer_guid());
           return;
         }
+        takePatches(m, info.sample_identity.writer_guid().guidPrefix);
         for (auto& pose : m.poses()) {
           Sample s;
           s.source = Source::TEAM;
@@ -152,6 +181,7 @@ void PoseInbox::takePoses(fdds::DataReader* reader) {
         s.pose = m;
         s.publication = info.publication_handle;
         std::lock_guard lock(mutex_);
+        pose_writers_[info.publication_handle] = m.robot_id();
         if (m.robot_id() == kConvoyId) convoy_ = writer.guidPrefix;
         if (m.tick() == msg::HELLO_TICK) wake_up = woken_ = true;
         inbox_.push_back(std::move(s));
@@ -172,16 +202,27 @@ void PoseInbox::on_data_available(fdds::DataReader* reader) {
 }
 
 void PoseInbox::on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) {
+  if (status.not_alive_count_change > 0) {  // the cause first: the main thread may see the death at once
+    std::lock_guard lock(mutex_);
+    if (auto it = pose_writers_.find(status.last_publication_handle); it != pose_writers_.end())
+      causes_[it->second] = "lease_expired";
+  }
   PeerWatch::on_liveliness_changed(reader, status);
-  if (status.not_alive_count_change <= 0) return;
+  if (status.not_alive_count_change <= 0 && status.alive_count_change >= 0) return;      // not a death
   ids_.release(eprosima::fastrtps::rtps::iHandle2GUID(status.last_publication_handle));  // its ids are free again
   wake();
 }
 
 void PoseInbox::on_participant_discovery(fdds::DomainParticipant* participant,
                                          eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
-  const bool gone = info.status != eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT;
+  using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+  const bool gone = info.status != S::DISCOVERED_PARTICIPANT;
   if (gone) ids_.release(info.info.m_guid);
+  if (const int id = wire::robotIdOfParticipant(info.info.m_participantName.to_string());
+      id >= 0 && (info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT)) {
+    std::lock_guard lock(mutex_);  // a goodbye, or a lease that ran out
+    causes_[id] = info.status == S::REMOVED_PARTICIPANT ? "clean_exit" : "lease_expired";
+  }
   PeerWatch::on_participant_discovery(participant, std::move(info));
   if (gone) wake();
 }
@@ -263,9 +304,11 @@ void WorldApp::drainPlan() {
 
 void WorldApp::dropDead() {
   for (int id : watch_.takeDead()) {
+    auto cause = watch_.takeCause(id);
     if (id == kConvoyId) {  // the mission hangs on the convoy: give it a grace period to show life
       if (!convoy_suspect_) {
         convoy_suspect_ = SteadyClock::now();
+        convoy_cause_ = std::move(cause);
         if (!opt_.quiet)
           std::fprintf(stderr, "escort-world: the convoy's liveliness was lost; waiting %lld s for it\n",
                        kConvoyGraceS);
@@ -273,9 +316,28 @@ void WorldApp::dropDead() {
       continue;
     }
     joining_.erase(id);
-    if (current_.erase(id) && !opt_.quiet)
-      std::fprintf(stderr, "escort-world: %s lost (liveliness / participant gone); dropped from the roster\n",
-                   wire::robotParticipantName(id).c_str());
+    if (!current_.erase(id)) {  // dropped already (the relay named it no more, or a writer went): a cause now?
+      const auto last = std::find_if(lost_.rbegin(), lost_.rend(), [id](const auto& l) { return l.id == id; });
+      if (last != lost_.rend() && last->cause.empty()) last->cause = std::move(cause);
+      continue;
+    }
+    noteLost(id, cause, "lease_expired");  // a writer gone while alive: its participant's event tells why
+    if (!opt_.quiet)
+      std::fprintf(stderr, "escort-world: %s lost (%s); dropped from the roster\n",
+                   wire::robotParticipantName(id).c_str(), cause.empty() ? "its pose writer went" : cause.c_str());
+  }
+}
+
+void WorldApp::noteLost(int id, std::string cause, const char* unknown) {
+  const std::chrono::duration<double> now = std::chrono::system_clock::now().time_since_epoch();
+  lost_.push_back({id, static_cast<long>(k_), std::move(cause), now.count(), std::nullopt});
+  unknown_cause_.push_back(unknown);
+}
+
+void WorldApp::noteRejoins() {
+  for (const auto& [id, s] : joining_) {
+    const auto last = std::find_if(lost_.rbegin(), lost_.rend(), [id = id](const auto& l) { return l.id == id; });
+    if (last != lost_.rend() && !last->rejoined_tick) last->rejoined_tick = static_cast<long>(k_) + 1;
   }
 }
 
@@ -397,6 +459,7 @@ bool WorldApp::teamOf(std::uint64_t tick, std::map<int, RobotState>& got) {
     if (!opt_.quiet)
       std::fprintf(stderr, "escort-world: %s did not act at tick %llu; dropped from the roster\n",
                    wire::robotParticipantName(it->first).c_str(), static_cast<unsigned long long>(tick));
+    noteLost(it->first, "", "missed_tick");  // the cause comes with the world's own sight of its death, if any
     it = current_.erase(it);
   }
   return true;
@@ -409,8 +472,14 @@ void WorldApp::startTick() {
 }
 
 void WorldApp::finishMission() {
-  const auto report =
-      app::reportJson(world_.metrics(), config_, params_.seed, params_.scouts, watch_.rejections().snapshot());
+  app::ReportExtras extras;
+  extras.rejected = watch_.rejections().snapshot();
+  dropDead();                                     // the causes seen since the last tick
+  for (std::size_t i = 0; i < lost_.size(); ++i)  // missed_tick: no death seen, alive but late
+    if (lost_[i].cause.empty()) lost_[i].cause = unknown_cause_[i];
+  extras.robots_lost = lost_;
+  extras.patches = watch_.patches();
+  const auto report = app::reportJson(world_.metrics(), config_, params_.seed, params_.scouts, extras);
   if (!opt_.report_file.empty()) {
     std::ofstream out(opt_.report_file);
     if (!out) throw UsageError("cannot write report " + opt_.report_file);
@@ -482,6 +551,7 @@ bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got)
                  world_.metrics().convoy_contacts, world_.metrics().scout_contacts, current_.size());
   if (outcome != Outcome::RUNNING) return false;
   world_.stepIntruders(convoy, scouts);
+  noteRejoins();
   for (auto& [id, s] : joining_) current_[id] = s;  // joiners act from the next tick
   joining_.clear();
   return true;
@@ -490,6 +560,7 @@ bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got)
 bool WorldApp::convoyGone() {
   if (!convoy_suspect_ || SteadyClock::now() - *convoy_suspect_ <= wire::timing::kConvoyGrace) return false;
   std::fprintf(stderr, "escort-world: the convoy is gone\n");
+  noteLost(kConvoyId, convoy_cause_, "lease_expired");
   return true;
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "escort/app/report.hpp"
 #include "escort/core/config.hpp"
 #include "escort/core/world.hpp"
 #include "escort/msg/escort.h"
@@ -76,6 +77,11 @@ class PoseInbox : public wire::PeerWatch {
   /// @brief Counts a rejected sample of @p topic; logs it the first time for this writer and reason.
   void reject(const std::string& topic, wire::Reason reason, const eprosima::fastrtps::rtps::GUID_t& writer);
   const wire::Rejections& rejections() const { return rejections_; }
+  /// @brief Why robot @p id was last found dead ("lease_expired": its pose writer's liveliness or
+  /// its participant's lease; "clean_exit": its participant said goodbye), and forgets it.
+  std::string takeCause(int id);
+  /// @brief The scouts' reports the convoy counted (escort/team), summed over its incarnations.
+  app::PatchCounts patches();
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
@@ -89,6 +95,8 @@ class PoseInbox : public wire::PeerWatch {
   void takePoses(eprosima::fastdds::dds::DataReader* reader);
   /// @brief Under mutex_: why team poses @p m from @p writer are not the convoy's, or OK.
   wire::Reason checkTeam(const msg::TeamPoses& m, const eprosima::fastrtps::rtps::GUID_t& writer);
+  /// @brief Under mutex_: the accepted team poses @p m of the convoy @p convoy bring its counts.
+  void takePatches(const msg::TeamPoses& m, const eprosima::fastrtps::rtps::GuidPrefix_t& convoy);
 
   wire::Limits limits_;
   wire::IdentityTable ids_;
@@ -102,6 +110,13 @@ class PoseInbox : public wire::PeerWatch {
   std::uint64_t tick_ = msg::HELLO_TICK;
   bool woken_ = false;
   eprosima::fastdds::dds::DataReader *team_reader_ = nullptr, *report_reader_ = nullptr;
+  // Under mutex_: which robot each pose writer is, and why each robot was last found dead.
+  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, int> pose_writers_;
+  std::map<int, std::string> causes_;
+  // Under mutex_: the convoy's patch counts; a new convoy (a restart) counts from 0 on top of the last.
+  wire::CounterGate patch_gate_;
+  app::PatchCounts patches_base_, patches_last_;
+  std::optional<eprosima::fastrtps::rtps::GuidPrefix_t> patches_from_;
 };
 
 /// @brief Entries of Status.rejected (its IDL bound).
@@ -143,6 +158,11 @@ class WorldApp {
   /// @brief The rejection counters into @p s (at most the IDL bound of entries).
   void fillRejected(msg::Status& s) const;
   void dropDead();
+  /// @brief Robot @p id left the roster at tick k_ for @p cause; empty: not known yet, and
+  /// @p unknown if it stays so.
+  void noteLost(int id, std::string cause, const char* unknown);
+  /// @brief The joiners of the next tick that were lost before: their rejoin tick.
+  void noteRejoins();
   void finishMission();
   void writeStats() const;
   /// @brief Publishes the last clock (finished) and waits, a bounded time, until the robots have it.
@@ -172,6 +192,9 @@ class WorldApp {
   std::vector<double> rtt_us_;
   double mission_s_ = 0;                                                 // tick 0 to the end
   std::optional<std::chrono::steady_clock::time_point> convoy_suspect_;  // liveliness lost at
+  std::string convoy_cause_;                                             // why it was suspected
+  std::vector<app::LostRobot> lost_;                                     // the report's robots_lost
+  std::vector<const char*> unknown_cause_;                               // each one's cause if none is seen
 };
 
 }  // namespace escort::world

@@ -13,6 +13,8 @@ namespace {
 // Headings are not wrapped on the wire (a scout starts at up to 3 pi): bound them only where a
 // double loses the precision trigonometry needs.
 constexpr double kMaxHeading = 1e6;
+// Ticks a convoy's report window reaches ahead of the tick it relays (TeamListener::kReportsAhead).
+constexpr std::uint64_t kTeamTicksAhead = 64;
 
 struct Range {
   double min, max;
@@ -197,6 +199,7 @@ Reason validate(const msg::Report& m, const Limits& l) {
   const auto& p = m.pose();
   if (p.robot_id() != m.robot_id()) return Reason::BAD_ID;
   if (!tickOk(m.tick(), l) || p.tick() != m.tick()) return Reason::TICK_WINDOW;
+  if (m.seq() > m.tick()) return Reason::BAD_VALUE;  // one report a tick at most, from tick 0 on
   if (auto r = validate(p, l); r != Reason::OK) return r;
   const auto& cells = m.cell_index();
   if (cells.size() != m.value().size() || static_cast<std::int64_t>(cells.size()) > cellCount(l))
@@ -233,6 +236,10 @@ Reason validate(const msg::TeamPoses& m, const Limits& l) {
     prev = id;
   }
   if (poses[0].tick() != m.tick()) return Reason::TICK_WINDOW;
+  // A writer's seq never passes its tick, and one id has one writer at a time: at most scouts times
+  // ticks reports, the ticks of the reports a free-running convoy took ahead of its relay included.
+  const auto most = (m.tick() + 1 + kTeamTicksAhead) * static_cast<std::uint64_t>(l.max_robot_id);
+  if (m.patches_received() > m.patches_sent() || m.patches_sent() > most) return Reason::BAD_VALUE;
   return Reason::OK;
 }
 
@@ -300,6 +307,15 @@ Reason RevisionGate::accept(std::uint64_t revision) {
   if (step < 1 || step > kWindow) return Reason::BAD_REVISION;
   last_ = revision;
   return Reason::OK;
+}
+
+Reason CounterGate::check(std::uint64_t sent, std::uint64_t received) const {
+  return sent < sent_ || received < received_ ? Reason::BAD_VALUE : Reason::OK;
+}
+
+void CounterGate::accept(std::uint64_t sent, std::uint64_t received) {
+  sent_ = sent;
+  received_ = received;
 }
 
 Reason IdentityTable::claim(int robot_id, const Guid& writer) {

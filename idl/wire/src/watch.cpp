@@ -38,7 +38,9 @@ bool PeerWatch::present(const std::string& name) {
 
 void PeerWatch::on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                                       const eprosima::fastdds::dds::LivelinessChangedStatus& status) {
-  if (status.not_alive_count_change <= 0) return;
+  // Not alive any more: its lease expired (not_alive + 1), or it went while alive (alive - 1 alone:
+  // its participant was dropped or left before its writer's own lease ran out).
+  if (status.not_alive_count_change <= 0 && status.alive_count_change >= 0) return;
   std::lock_guard lock(mutex_);
   auto it = writers_.find(status.last_publication_handle);
   if (it != writers_.end()) dead_.insert(it->second);

@@ -82,7 +82,9 @@ Reason validate(const msg::TerrainTile& m, const Limits* l = nullptr);
 /// @brief A scout's report: its pose at the report's tick, every cell inside the map and within
 /// r_sense + v_scout of the pose, every sighting within r_detect + v_scout.
 Reason validate(const msg::Report& m, const Limits& l);
-/// @brief The convoy's pose first (at the sample's tick), then scouts by strictly increasing id.
+/// @brief The convoy's pose first (at the sample's tick), then scouts by strictly increasing id;
+/// patches received <= sent <= what the scouts can have sent by the tick (the CounterGate keeps
+/// them monotone).
 Reason validate(const msg::TeamPoses& m, const Limits& l);
 /// @brief At most 4096 waypoints (the IDL bound), no more than path_length, inside the map; cost
 /// finite, >= 0 when OK and -1 otherwise.
@@ -144,6 +146,18 @@ class RevisionGate {
 
  private:
   std::uint64_t last_;
+};
+
+/// @brief A sender's cumulative counters (escort/team's patches sent and received) never decrease.
+class CounterGate {
+ public:
+  /// @brief BAD_VALUE when @p sent or @p received is below the last accepted value, else OK.
+  Reason check(std::uint64_t sent, std::uint64_t received) const;
+  /// @brief Makes @p sent and @p received the last accepted values (after check()).
+  void accept(std::uint64_t sent, std::uint64_t received);
+
+ private:
+  std::uint64_t sent_ = 0, received_ = 0;
 };
 
 /// @brief Robot ids bound to the participant (GUID prefix) that announced them first, while it is

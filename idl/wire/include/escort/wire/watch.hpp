@@ -19,8 +19,8 @@ std::string robotParticipantName(int robot_id);
 /// @brief The robot id of a participant name, or -1.
 int robotIdOfParticipant(const std::string& name);
 
-/// @brief Collects dead robots: pose writers whose liveliness was lost, and robot participants
-/// that were removed or dropped. Attach it to the pose reader and to the participant.
+/// @brief Collects dead robots: pose writers whose liveliness was lost or that went away while
+/// alive, and robot participants that were removed or dropped. Attach it to the pose reader and to the participant.
 class PeerWatch : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
   /// @brief Learns which robot writes through @p publication (from a pose sample's SampleInfo).
