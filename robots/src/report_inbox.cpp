@@ -1,6 +1,7 @@
 #include "report_inbox.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <tuple>
 
 #include "escort/wire/convert.hpp"
@@ -34,9 +35,12 @@ void ReportInbox::purge(std::uint64_t lo, std::uint64_t hi) {
   std::erase_if(inbox_, [&](const auto& e) { return e.first.second < lo || e.first.second > hi; });
 }
 
-void PatchCounter::count(const Guid& writer, std::uint64_t seq) {
+void PatchCounter::count(const Guid& writer, int id, std::uint64_t seq) {
   auto [it, fresh] = writers_.try_emplace(writer, Writer{seq, seq, 0});
   auto& w = it->second;
+  if ((fresh && seq > 0 && !from_first_) || (!fresh && seq > w.last + 1))
+    std::fprintf(stderr, "escort-convoy: scout %d: reports %llu..%llu of its writer never came\n", id,
+                 static_cast<unsigned long long>(fresh ? 0 : w.last + 1), static_cast<unsigned long long>(seq - 1));
   w.first = std::min(w.first, seq);
   w.last = std::max(w.last, seq);
   ++w.received;

@@ -44,8 +44,9 @@ class ReportInbox {
 class PatchCounter {
  public:
   using Guid = eprosima::fastrtps::rtps::GUID_t;
-  /// @brief The report @p seq of @p writer arrived (a valid one, from the writer holding its id).
-  void count(const Guid& writer, std::uint64_t seq);
+  /// @brief The report @p seq of @p writer (scout @p id) arrived (a valid one, from the writer
+  /// holding its id). A gap in a writer's seq is logged, once per gap.
+  void count(const Guid& writer, int id, std::uint64_t seq);
   /// @brief For a convoy that joined a running mission: each writer counts from the first report
   /// received, since the ones before were written while nobody listened here.
   void countFromFirst() { from_first_ = true; }

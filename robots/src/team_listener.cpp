@@ -62,11 +62,11 @@ void TeamListener::takePoses(fdds::DataReader* reader) {
 // window (a stalled scout's) arrived all the same.
 wire::Reason TeamListener::admit(const msg::Report& m, const eprosima::fastrtps::rtps::GUID_t& writer) {
   if (auto r = window_.check(m.tick()); r != wire::Reason::OK) {
-    if (identity_.check(m.robot_id(), writer) == wire::Reason::OK) patches_.count(writer, m.seq());
+    if (identity_.check(m.robot_id(), writer) == wire::Reason::OK) patches_.count(writer, m.robot_id(), m.seq());
     return r;
   }
   auto r = identity_.claim(m.robot_id(), writer);
-  if (r == wire::Reason::OK) patches_.count(writer, m.seq());
+  if (r == wire::Reason::OK) patches_.count(writer, m.robot_id(), m.seq());
   return r;
 }
 

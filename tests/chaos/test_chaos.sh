@@ -4,8 +4,9 @@
 # times, alone or together. Each mission must: not hang (a wall limit), not crash (no core or abort
 # exit, no "terminate called"), leave no process behind (checked by the PIDs the launcher printed),
 # reach the goal, list every victim in the report's robots_lost within 1.5 s of wall time of its
-# kill or stop (the world's detection time), lose no scout report (patches_lost == 0), and leave no
-# stale /dev/shm file. Prints one line per mission and a summary line.
+# kill or stop (the world's detection time), lose no live scout's report (a report lost is a gap
+# in its writer's seq, which the convoy names: only a stopped scout may have one), and leave no
+# stale /dev/shm port file of its domain. Prints one line per mission and a summary line.
 #   ESCORT_CHAOS_MISSIONS  missions to run (default 20; `make test` runs 3, `make chaos` 20)
 #   ESCORT_CHAOS_SEED      seed of the test's own randomness (default: the time; printed)
 #   ESCORT_CHAOS_HEIGHT    map height, cells: the mission's length (default 600)
@@ -29,7 +30,13 @@ extra_cleanup() {  # a launcher that hung or failed may leave children: stop the
   return 0
 }
 
-shm_files() { ls /dev/shm 2>/dev/null | grep -E '^(sem\.)?fastrtps_|^fast_datasharing_' | sort || true; }
+# The SHM port files of domain @1 (Fast DDS names them after their port, 7400 + 250 domain + ...):
+# other tests on this machine create and leave their own files meanwhile.
+shm_files() {
+  ls /dev/shm 2>/dev/null | awk -v lo=$((7400 + 250 * $1)) -v hi=$((7650 + 250 * $1)) '
+    match($0, /^(sem\.)?fastrtps_port[0-9]+/) { p = $0; sub(/^(sem\.)?fastrtps_port/, "", p); p += 0
+      if (p >= lo && p < hi) print }' | sort || true
+}
 # The /dev/shm files of @1 (a list) that no live process maps or holds open: stale.
 stale_shm() {
   local held
@@ -66,7 +73,7 @@ for ((m = 1; m <= MISSIONS; m++)); do
   done
   mapfile -t plan < <(printf '%s\n' "${plan[@]}" | sort -n)
   domain=$((ESCORT_DOMAIN + m % 2))  # consecutive missions on different domains
-  shm_before=$(shm_files)
+  shm_before=$(shm_files "$domain")
   ((run += 1))
   t_start=$(now)
   ESCORT_DOMAIN=$domain "$BIN/escort-launch" --rate "$RATE" --scouts "$n" --seed "$seed" \
@@ -127,8 +134,14 @@ for ((m = 1; m <= MISSIONS; m++)); do
     outcome=$(jq -r .outcome "$report")
     [[ $outcome == goal_reached ]] || problems+=("outcome $outcome")
     lost=$(jq '.patches_lost' "$report")
-    [[ $lost == 0 ]] || problems+=("patches lost: $lost of $(jq .patches_sent "$report")")
     lost_total=$((lost_total + ${lost:-0}))
+    # Reports are lost only by a stopped scout, written while the convoy had dropped it: the convoy
+    # names each gap; a live scout's gap is a failure.
+    gaps=$(sed -n 's/^escort-convoy: scout \([0-9]*\): reports .* never came$/\1/p' "$dir/logs/escort-convoy.log" | sort -u)
+    for v in $gaps; do
+      [[ $(printf '%s\n' "${plan[@]}") == *"STOP $v "* ]] || problems+=("scout $v lost reports without being stopped")
+    done
+    ((${lost:-0} == 0)) || [[ -n $gaps ]] || problems+=("patches lost: $lost of $(jq .patches_sent "$report"), no gap named")
     for v in "${!killed_at[@]}"; do
       detected=$(jq -r --argjson id "$v" --argjson t "${killed_at[$v]}" \
         '[.robots_lost[] | select(.id == $id and .detected_at >= $t) | .detected_at] | first // empty' "$report")
@@ -142,12 +155,13 @@ for ((m = 1; m <= MISSIONS; m++)); do
       is "$d > $DETECT_MAX" && problems+=("scout $v detected after $(printf '%.2f' "$d") s")
     done
   fi
-  stale=$(stale_shm "$(comm -13 <(echo "$shm_before") <(shm_files))")
-  [[ -n $stale ]] && problems+=("stale /dev/shm files: $(echo "$stale" | wc -l)")
+  stale=$(stale_shm "$(comm -13 <(echo "$shm_before") <(shm_files "$domain"))")
+  [[ -n $stale ]] && problems+=("stale /dev/shm files: $(echo "$stale" | head -3 | tr '\n' ' ')")
   plan_text=$(printf '%s;' "${plan[@]}")
   if ((${#problems[@]} == 0)); then
     ((completed += 1))
-    printf 'mission %2d: ok    seed %5d, %d scouts, %s detected%s, %.1f s\n' "$m" "$seed" "$n" "$plan_text" "$detect_line" "$wall"
+    printf 'mission %2d: ok    seed %5d, %d scouts, %s detected%s, patches lost %s, %.1f s\n' "$m" "$seed" "$n" \
+      "$plan_text" "$detect_line" "${lost:-?}" "$wall"
   else
     failures+=("mission $m")
     printf 'mission %2d: FAIL  seed %5d, %d scouts, %s: %s\n' "$m" "$seed" "$n" "$plan_text" "$(IFS='|'; echo "${problems[*]}")"
@@ -162,6 +176,7 @@ if ((${#detections[@]})); then
 else
   stats="none"
 fi
-echo "chaos: missions completed $completed / $run, detection time $stats, patches lost $lost_total (test seed $CHAOS_SEED)"
+echo "chaos: missions completed $completed / $run, detection time $stats, patches lost $lost_total" \
+  "(by stopped scouts; 0 by live ones) (test seed $CHAOS_SEED)"
 ((${#failures[@]} == 0)) || fail "${#failures[@]} mission(s) failed: ${failures[*]}"
 echo "ok"

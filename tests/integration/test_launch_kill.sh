@@ -31,6 +31,13 @@ grep -qE "escort-scout-2 (lost|did not act)" "$WORK/logs/escort-world.log" || fa
 grep -q "missing from some scouts" "$WORK/logs/escort-convoy.log" &&
   fail "the convoy waited out a dead scout (--report-wait) instead of seeing its liveliness go"
 grep -q '"outcome": "goal_reached"' "$WORK/r.json" || fail "mission failed"
+# Only the launcher knows it killed them: robots_lost says so, the world's own sight kept.
+lost=$(sed -n '/^  "robots_lost": \[/,/^  \],\?$/p' "$WORK/r.json" | tr -d ' \n')
+for id in 2 5; do
+  [[ $lost == *"\"id\":$id,\"tick\":"*'"cause":"killed_by_launcher"'* ]] || fail "robots_lost lacks scout $id: $lost"
+done
+grep -q "^lost: escort-scout-2 at tick [0-9]* (killed_by_launcher), escort-scout-5 " "$WORK/out.log" ||
+  fail "the launcher did not tell the losses"
 [[ -s $WORK/m.png ]] || fail "no picture"
 for pid in $(grep -o 'pid [0-9]*' "$WORK/out.log" | awk '{print $2}'); do
   kill -0 "$pid" 2>/dev/null && fail "process $pid is still running"
@@ -38,4 +45,10 @@ done
 after=$(ls /dev/shm | sort)
 new=$(comm -13 <(echo "$before") <(echo "$after") | grep -cE "fastrtps|fast_datasharing" || true)
 ((new == 0)) || fail "stale shared-memory files left: $(comm -13 <(echo "$before") <(echo "$after"))"
+# --strict: the same kind of mission, goal reached, is a failure once a robot died.
+rc=0
+"$BIN/escort-launch" -q --seed 5 --scouts 3 --kill 2@30 --strict --set map.height=200 --report "$WORK/s.json" \
+  --logs "$WORK/strict-logs" >"$WORK/strict.log" 2>&1 || rc=$?
+grep -q '"outcome": "goal_reached"' "$WORK/s.json" || fail "the --strict mission did not reach the goal"
+((rc == 1)) || fail "escort-launch --strict exited $rc after a death: $(cat "$WORK/strict.log")"
 echo "ok"

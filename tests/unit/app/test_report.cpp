@@ -46,3 +46,32 @@ TEST(Report, reportHasEveryField) {
   for (const auto& [id, v] : j["scout_contacts_per_scout"].items()) per += v.get<long>();
   EXPECT_EQ(per, j["scout_contacts"].get<long>());
 }
+
+TEST(Report, listsLostRobotsAndPatchCounts) {
+  MissionRunner m(seeded(3));
+  m.run();
+  const auto sim = nlohmann::json::parse(app::reportJson(m));
+  EXPECT_TRUE(sim["robots_lost"].empty());
+  // No transport in one process: every scout's report of every tick arrives.
+  EXPECT_EQ(sim["patches_sent"], sim["patches_received"]);
+  EXPECT_EQ(sim["patches_sent"].get<long>(), sim["ticks"].get<long>() * sim["scouts"].get<long>());
+  EXPECT_EQ(sim["patches_lost"], 0);
+  app::ReportExtras extras;
+  extras.robots_lost = {{3, 120, "lease_expired", 1.5e9, std::nullopt}, {2, 130, "lease_expired", 1.5e9, 140}};
+  extras.patches = {100, 98};
+  const auto text = app::reportJson(m.world().metrics(), m.config(), 3, 8, extras);
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["patches_lost"], 2);
+  ASSERT_EQ(j["robots_lost"].size(), 2u);
+  EXPECT_EQ(j["robots_lost"][1]["rejoined_tick"], 140);
+  EXPECT_FALSE(j["robots_lost"][0].contains("rejoined_tick"));
+  // escort-launch marks what it killed; a kill the world never saw is added; the rest stays.
+  const auto a = nlohmann::json::parse(app::annotateLost(text, {{3, 118}, {5, 200}}, "killed_by_launcher"));
+  EXPECT_EQ(a["robots_lost"][0]["cause"], "killed_by_launcher");
+  EXPECT_EQ(a["robots_lost"][0]["detected"], "lease_expired");
+  EXPECT_EQ(a["robots_lost"][1]["cause"], "lease_expired");
+  EXPECT_EQ(a["robots_lost"][2]["id"], 5);
+  EXPECT_TRUE(a["robots_lost"][2]["detected"].is_null());
+  EXPECT_EQ(a["trajectory_digest"], j["trajectory_digest"]);
+  EXPECT_THROW(app::annotateLost("{}", {{3, 1}}, "x"), std::runtime_error);
+}

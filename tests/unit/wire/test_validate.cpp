@@ -570,3 +570,30 @@ TEST_F(TakeNext, anUnguardedTypeLeavesTheBadSampleAtTheHead) {
 }
 
 }  // namespace
+
+TEST(Validate, boundsTheConvoysPatchCountsAndKeepsThemMonotone) {
+  const auto l = limits();
+  msg::TeamPoses team;
+  team.tick(9);
+  team.poses({pose(0, 100, 20, 9)});
+  team.patches_sent(20);
+  team.patches_received(20);
+  EXPECT_EQ(wire::validate(team, l), Reason::OK);
+  team.patches_received(21);  // more received than sent
+  EXPECT_EQ(wire::validate(team, l), Reason::BAD_VALUE);
+  team.patches_sent(1'000'000'000);  // more than the scouts can have written by tick 9
+  team.patches_received(0);
+  EXPECT_EQ(wire::validate(team, l), Reason::BAD_VALUE);
+  wire::CounterGate gate;
+  EXPECT_EQ(gate.check(20, 18), Reason::OK);
+  gate.accept(20, 18);
+  EXPECT_EQ(gate.check(20, 18), Reason::OK);
+  EXPECT_EQ(gate.check(19, 18), Reason::BAD_VALUE);
+  EXPECT_EQ(gate.check(25, 17), Reason::BAD_VALUE);
+  EXPECT_EQ(gate.check(25, 25), Reason::OK);
+  auto r = report(1, 9);  // a writer's seq never passes its tick (one report a tick)
+  r.seq(10);
+  EXPECT_EQ(wire::validate(r, l), Reason::BAD_VALUE);
+  r.seq(9);
+  EXPECT_EQ(wire::validate(r, l), Reason::OK);
+}
