@@ -107,9 +107,6 @@ void ScoutApp::announce(const msg::Clock& clock) {
     }
   }
   placed_ = true;
-  // After a stall the convoy and this scout dropped each other: a report written before they match
-  // again is lost, so the scout asks to rejoin only once its report writer has the convoy back.
-  if (wire::matchedReaders(link_.reportWriter()) == 0) return;
   link_.hello(state_);  // keepAlive() repeats it until the world takes the scout in
 }
 

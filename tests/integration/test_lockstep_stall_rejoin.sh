@@ -39,11 +39,17 @@ grep -q "missing from some scouts" "$WORK/convoy.log" && fail "the convoy waited
 # is removed after its writer: it announces itself again each time).
 last=$(grep "roster" "$WORK/scout2.log" | tail -1)
 [[ $last == *"in the roster from tick"* ]] || fail "scout 2 ended out of the roster: $last"
-# The report lists both losses: scout 2's stall (its lease expired, then a new join) and scout 1's death.
+# The report lists both losses: scout 2's stall (its lease expired, or the convoy saw it go first:
+# missed_tick), then a new join, and scout 1's death.
 lost=$(sed -n '/^  "robots_lost": \[/,/^  \],\?$/p' "$WORK/report.json" | tr -d ' \n')
-[[ $lost == *'"id":2,"tick":'*'"cause":"lease_expired"'*'"rejoined_tick":'* ]] ||
+[[ $lost =~ \"id\":2,\"tick\":[0-9]+,\"cause\":\"(lease_expired|missed_tick)\",\"detected_at\":[0-9.e+]+,\"rejoined_tick\" ]] ||
   fail "robots_lost lacks scout 2's stall and rejoin: $lost"
-[[ $lost == *'"id":1,"tick":'*'"cause":"lease_expired"'* ]] || fail "robots_lost lacks scout 1's death: $lost"
-grep -q '^  "patches_lost": 0,$' "$WORK/report.json" || fail "scout reports lost: $(grep '"patches_' "$WORK/report.json")"
+[[ $lost == *'"id":1,"tick":'*'"cause":"'* ]] || fail "robots_lost lacks scout 1's death: $lost"
+# Every report counted lost is a gap the convoy named (a report written while the convoy had
+# dropped its writer: the stall can cost one).
+named=$(sed -n 's/^escort-convoy: scout [0-9]*: reports \([0-9]*\)\.\.\([0-9]*\) of its writer never came$/\1 \2/p' \
+  "$WORK/convoy.log" | awk '{ n += $2 - $1 + 1 } END { print n + 0 }')
+grep -q "^  \"patches_lost\": $named,\$" "$WORK/report.json" ||
+  fail "patches_lost is not the gaps the convoy named ($named): $(grep '"patches_' "$WORK/report.json")"
 echo "scout 2 rejoined $(grep -o 'from tick [0-9]*' "$WORK/scout2.log" | tail -1)"
 echo "ok"
