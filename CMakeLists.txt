@@ -26,6 +26,7 @@ find_package(Threads REQUIRED)
 include(EscortOpenCV)   # escort::opencv_core (core, imgproc), escort::opencv_imgcodecs
 include(EscortFuzzylite)
 include(EscortIdl)      # add_idl_library()
+include(EscortSanitize) # ESCORT_SANITIZE, ESCORT_FUZZ
 
 set(ESCORT_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
 # Programs find their data at <bin>/../share/escort (core/data_dir.hpp): the install tree's layout,
@@ -34,6 +35,12 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
 file(CREATE_LINK ${ESCORT_CONFIG_DIR} ${CMAKE_BINARY_DIR}/share/escort SYMBOLIC)
 include(GNUInstallDirs)
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/escort)
+
+if(ESCORT_FUZZ)  # a clang tree of the fuzz targets alone (tests/fuzz/run.sh)
+  add_subdirectory(idl/types)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(idl)
 add_subdirectory(core)

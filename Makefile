@@ -38,3 +38,23 @@ clean:
 .PHONY: test-containers
 test-containers:
 	@tests/containers/test_containers.sh || { rc=$$?; [ $$rc -eq 77 ] || exit $$rc; }
+
+# Sanitizers (issue 14). test-asan: the whole suite built with gcc's AddressSanitizer and
+# UndefinedBehaviorSanitizer in $(ASAN_BUILD) (slow: hours of CPU at -j1; timeouts of the process
+# tests scale by ESCORT_TIME_SCALE). fuzz: every libFuzzer target of tests/fuzz for FUZZ_TIME
+# seconds (clang, its own tree $(BUILD)/fuzz; `make test` runs them for 10 s each).
+ASAN_BUILD ?= $(BUILD)-asan
+FUZZ_TIME ?= 60
+.PHONY: test-asan fuzz
+
+test-asan: deps
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DESCORT_SANITIZE=address,undefined \
+	  > $(ASAN_BUILD).configure.log 2>&1 || (cat $(ASAN_BUILD).configure.log; exit 1)
+	@cmake --build $(ASAN_BUILD) -j $(JOBS)
+	@cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/asan/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ESCORT_TIME_SCALE=$${ESCORT_TIME_SCALE:-4} \
+	  ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+
+fuzz: deps
+	@FUZZ_TIME=$(FUZZ_TIME) ESCORT_FUZZ_BUILD=$(BUILD)/fuzz tests/fuzz/run.sh
