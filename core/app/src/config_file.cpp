@@ -14,7 +14,10 @@ void flatten(const YAML::Node& node, const std::string& prefix, std::vector<std:
              const std::string& path) {
   if (node.IsMap()) {
     for (const auto& kv : node) {
-      const auto name = kv.first.as<std::string>();
+      // A key that is itself a sequence or a map (`? [a, b]`) has no dotted name (found by fuzz_config).
+      if (!kv.first.IsScalar())
+        throw ConfigError(path + ": " + (prefix.empty() ? "the top level" : prefix) + " has a key that is not a name");
+      const auto name = kv.first.Scalar();
       flatten(kv.second, prefix.empty() ? name : prefix + "." + name, out, path);
     }
   } else if (node.IsScalar()) {

@@ -105,3 +105,13 @@ TEST(Config, badFilesAreErrors) {
             std::string::npos);
   EXPECT_NE(errorOf([] { Config().set("novalue"); }).find("key=value"), std::string::npos);
 }
+
+// tests/fuzz/corpus/config/regression_key_is_a_sequence: yaml-cpp's bad conversion escaped as exit 1.
+TEST(Config, aKeyThatIsNotANameIsAConfigError) {
+  const auto path = writeTmp("key.yaml", "? [a, b]\n: 1\n");
+  const auto e = errorOf([&] { app::loadConfig(path); });
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find("not a name"), std::string::npos) << e;
+  EXPECT_NE(errorOf([] { app::loadConfig(writeTmp("key2.yaml", "map: {[x]: 1}\n")); }).find("map has a key"),
+            std::string::npos);
+}

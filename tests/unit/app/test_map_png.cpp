@@ -59,6 +59,34 @@ TEST(MapPng, tooSmallImageIsRejected) {
   expectMapError(path, "at least 16 x 16");
 }
 
+// tests/fuzz/corpus/map_png/regression_9000_wide.png: it loaded, and then the robots refused every tile.
+TEST(MapPng, imageLargerThanTheSchemaIsRejected) {
+  const auto path = tmp("wide.png");
+  cv::imwrite(path, cv::Mat(16, 8001, CV_8UC1, cv::Scalar(200)));
+  expectMapError(path, "at most 8000 x 8000");
+}
+
+// regression_40000_square_header.png: OpenCV's cv::Exception escaped (exit 1); a PNG is now sized
+// from its header before it is decoded.
+TEST(MapPng, hugeHeadersAreRejectedBeforeDecoding) {
+  const auto png = tmp("huge.png");
+  cv::imwrite(png, cv::Mat(16, 16, CV_8UC1, cv::Scalar(200)));
+  {
+    std::fstream f(png, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(16);
+    f.write("\x00\x00\x9c\x40\x00\x00\x9c\x40", 8);  // IHDR: 40000 x 40000
+  }
+  expectMapError(png, "at most 8000 x 8000");
+  const auto bmp = tmp("huge.bmp");
+  cv::imwrite(bmp, cv::Mat(16, 16, CV_8UC1, cv::Scalar(200)));
+  {
+    std::fstream f(bmp, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(18);
+    f.write("\x40\x9c\x00\x00\x40\x9c\x00\x00", 8);  // BITMAPINFOHEADER: 40000 x 40000
+  }
+  expectMapError(bmp, "not a readable image");
+}
+
 TEST(MapPng, notAnImageIsRejected) {
   const auto path = tmp("text.png");
   { std::ofstream(path) << "hello"; }
