@@ -12,7 +12,7 @@ if(NOT ESCORT_FUZZ)
     add_test(NAME test_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh)
     set_tests_properties(test_fuzz PROPERTIES
       ENVIRONMENT "ESCORT_SOURCE_DIR=${PROJECT_SOURCE_DIR};ESCORT_FUZZ_BUILD=${CMAKE_BINARY_DIR}/fuzz;FUZZ_TIME=${ESCORT_FUZZ_CI_TIME}"
-      TIMEOUT 900 LABELS fuzz)
+      TIMEOUT 900 LABELS fuzz RUN_SERIAL TRUE)  # serial: it takes both cores
   endif()
   return()
 endif()

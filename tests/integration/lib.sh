@@ -37,8 +37,12 @@ trap cleanup EXIT
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
+# The waits below scale by ESCORT_TIME_SCALE (an integer; make test-asan sets it: sanitized
+# programs run several times slower).
+TIME_SCALE=${ESCORT_TIME_SCALE:-1}
+
 wait_pid() {  # wait_pid PID SECONDS: waits for PID to exit, returns its exit code (124 on timeout)
-  local pid=$1 secs=$2
+  local pid=$1 secs=$(($2 * TIME_SCALE))
   for _ in $(seq $((secs * 10))); do
     if ! kill -0 "$pid" 2>/dev/null; then
       wait "$pid" && return 0 || return $?
@@ -49,7 +53,7 @@ wait_pid() {  # wait_pid PID SECONDS: waits for PID to exit, returns its exit co
 }
 
 wait_log() {  # wait_log FILE PATTERN SECONDS [GREP-OPTION]: waits until FILE has a line matching PATTERN
-  local file=$1 pattern=$2 secs=$3 opt=${4:--G}
+  local file=$1 pattern=$2 secs=$(($3 * TIME_SCALE)) opt=${4:--G}
   for _ in $(seq $((secs * 10))); do
     grep -q "$opt" -- "$pattern" "$file" 2>/dev/null && return 0
     sleep 0.1
@@ -60,7 +64,7 @@ wait_log() {  # wait_log FILE PATTERN SECONDS [GREP-OPTION]: waits until FILE ha
 wait_log_re() { wait_log "$1" "$2" "$3" -E; }  # the same with an extended regex
 
 wait_for() {  # wait_for SECONDS CMD...: runs CMD every 0.1 s until it succeeds; 1 if it never did
-  local until=$((SECONDS + $1)); shift
+  local until=$((SECONDS + $1 * TIME_SCALE)); shift
   until "$@"; do
     ((SECONDS < until)) || return 1
     sleep 0.1
