@@ -2,7 +2,8 @@
 # escort::wire): participant and QoS profile loading, peer watch, IDL <-> core conversion.
 option(ESCORT_TID_CACHE "Interpose a per-thread cache of syscall(SYS_gettid) in every program that links escort_wire (docs/performance.md)" ON)
 
-set(sources src/convert.cpp src/dds.cpp src/validate.cpp src/watch.cpp)
+# pdp_liveliness.cpp: Fast DDS 2.9's remote-participant lease check without its teardown race.
+set(sources src/convert.cpp src/dds.cpp src/pdp_liveliness.cpp src/validate.cpp src/watch.cpp)
 if(ESCORT_TID_CACHE)
   # Linked here, into every DDS program: libfastrtps 2.9 (built with assertions) asks the kernel
   # for the thread id several times per received sample; tid_cache.cpp answers from a cache.

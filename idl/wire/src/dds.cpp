@@ -32,6 +32,9 @@ namespace detail {
 int tidCacheAnchor();  // tid_cache.cpp: its syscall() must be linked wherever a participant is
 }
 #endif
+namespace detail {
+int pdpLivelinessAnchor();  // pdp_liveliness.cpp: its lease check must be linked wherever a participant is
+}
 
 using namespace eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
@@ -248,6 +251,7 @@ void teardownWithWatchdog(const std::function<void()>& teardown, std::chrono::mi
 }
 
 Participant::~Participant() {
+  (void)detail::pdpLivelinessAnchor();
   if (!participant_) return;
   // Fast DDS 2.9 race, caught here with gdb about once in ten missions: a reliable writer deleted
   // while its periodic heartbeat fires can leave the event thread looping in
