@@ -38,3 +38,10 @@ clean:
 .PHONY: test-containers
 test-containers:
 	@tests/containers/test_containers.sh || { rc=$$?; [ $$rc -eq 77 ] || exit $$rc; }
+
+# Network faults in full (tests/multihost/test_netns.sh with ESCORT_NETNS_FULL=1, root, ~2-3 min):
+# delayed lossy links, a host cut off mid-mission, the same over a discovery server without
+# multicast. `make test` runs the delayed lossy links only.
+.PHONY: test-netns-full
+test-netns-full: build
+	@cd $(BUILD) && ESCORT_NETNS_FULL=1 ctest --output-on-failure -R '^test_netns$$'

@@ -8,11 +8,15 @@ if [[ $(id -u) -ne 0 ]] || ! command -v ip >/dev/null; then
   echo "SKIP: needs root and iproute2 to create network namespaces"
   exit 77
 fi
+command -v python3 >/dev/null || { echo "SKIP: needs python3 for the emulated links"; exit 77; }
+command -v jq >/dev/null || { echo "SKIP: needs jq to read the reports"; exit 77; }
 tag=e$$
 hosts=(world convoy scouts)
+namespaces=()
 extra_cleanup() {
   for h in "${hosts[@]}"; do ip netns del "$tag-$h" 2>/dev/null || true; done
   ip netns del "$tag-sw" 2>/dev/null || true
+  for ns in "${namespaces[@]:-}"; do [[ -n $ns ]] && ip netns del "$ns" 2>/dev/null || true; done
 }
 # The switch is a bridge in a namespace of its own, so that the host's netfilter never sees its
 # frames (a Docker daemon sets the host's FORWARD policy to DROP). Where br_netfilter is loaded,
@@ -71,4 +75,94 @@ wait_log "$WORK/world2.log" "escort-scout-2 lost" 15 || fail "the world did not 
 rc=0; wait_pid "$world2" 300 || rc=$?
 ((rc == 0)) || fail "escort-world (second mission) exited $rc"
 grep -q '"outcome": "goal_reached"' "$WORK/net2.json" || fail "second mission: $(head -3 "$WORK/net2.json")"
+echo "scout killed on its host: dropped, goal reached"
+
+# ---- Network faults. Hosts $tag-NET-{world,convoy,sa,sb} on 10.213.NET.0/24, joined by linkemu.
+hub_hosts() {  # hub_hosts NET LINKEMU-OPTION...: the four hosts and their links (the hub runs until cleanup)
+  local net=$1 n=1 h; shift
+  local taps=()
+  for h in world convoy sa sb; do taps+=("${tag}n${net}t$n"); n=$((n + 1)); done
+  start "hub$net" /usr/bin/env python3 "$(dirname "$0")/linkemu.py" --stats "$WORK/hub$net.stats" "$@" "${taps[@]}"
+  wait_log "$WORK/hub$net.log" ready 20 || fail "linkemu did not start"
+  n=1
+  for h in world convoy sa sb; do
+    local ns="$tag-$net-$h" dev="${taps[$((n - 1))]}"
+    ip netns add "$ns"
+    namespaces+=("$ns")
+    ip link set "$dev" netns "$ns"
+    ip -n "$ns" addr add "10.213.$net.$n/24" dev "$dev"
+    ip -n "$ns" link set "$dev" up
+    ip -n "$ns" link set lo up
+    [[ " $* " == *" --no-multicast "* ]] || ip -n "$ns" route add 224.0.0.0/4 dev "$dev"
+    n=$((n + 1))
+  done
+}
+small=(--set map.width=120 --set map.height=200 --set intruders.count=6)
+team=(--set mission.seed=5 --set mission.scouts=4 "${small[@]}")
+"$BIN/escort-sim" -q --seed 5 --scouts 4 "${small[@]}" --report "$WORK/small.json" >/dev/null
+fault_mission() {  # fault_mission NET NAME: world, convoy, scouts 1-2 on sa and 3-4 on sb; report $WORK/NAME.json
+  local net=$1 name=$2 id
+  start "$name-world" ip netns exec "$tag-$net-world" "$BIN/escort-world" "${team[@]}" --report "$WORK/$name.json" --wait 60
+  start "$name-convoy" ip netns exec "$tag-$net-convoy" "$BIN/escort-convoy" "${team[@]}" --wait 60
+  for id in 1 2 3 4; do
+    local h=sa; ((id > 2)) && h=sb
+    start "$name-scout$id" ip netns exec "$tag-$net-$h" "$BIN/escort-scout" --id "$id" "${team[@]}" --wait 60
+  done
+}
+check_report() {  # check_report FILE: goal reached, nothing lost or rejected (fields another branch adds: when present)
+  jq -e '.outcome == "goal_reached"' "$1" >/dev/null || fail "$1: outcome $(jq -c .outcome "$1")"
+  jq -e '(.patches_lost // 0) == 0 and (.sightings_lost // 0) == 0' "$1" >/dev/null ||
+    fail "$1: data lost: $(jq -c '{patches_sent, patches_received, patches_lost, sightings_lost}' "$1")"
+  jq -e '(.rejected // {}) == {}' "$1" >/dev/null || fail "$1: samples rejected: $(jq -c .rejected "$1")"
+}
+
+export ESCORT_DOMAIN=$((ESCORT_DOMAIN + 1))  # the namespaces are new networks; a domain of its own all the same
+t0=$SECONDS
+hub_hosts 78 --delay 20 --loss 5 --seed 5
+first=${#PIDS[@]}
+fault_mission 78 lossy
+rc=0; wait_pid "${PIDS[$first]}" 300 || rc=$?
+((rc == 0)) || fail "escort-world over delayed, lossy links exited $rc"
+check_report "$WORK/lossy.json"
+[[ $(jq -r .trajectory_digest "$WORK/lossy.json") == $(jq -r .trajectory_digest "$WORK/small.json") ]] ||
+  fail "over delayed, lossy links the trajectory differs from the one-process run"
+echo "links with 20 ms delay and 5 % loss: goal reached, nothing lost, same trajectory ($((SECONDS - t0)) s; hub: $(cat "$WORK/hub78.stats" 2>/dev/null))"
+[[ ${ESCORT_NETNS_FULL:-0} == 1 ]] || { echo "ok"; exit 0; }
+
+cut_mission() {  # cut_mission NET NAME: fault_mission, then host sb's link goes down mid-mission
+  local net=$1 name=$2 first=${#PIDS[@]}
+  fault_mission "$net" "$name"
+  local world=${PIDS[$first]} s3=${PIDS[$((first + 4))]} s4=${PIDS[$((first + 5))]}
+  wait_log "$WORK/$name-scout4.log" "in the roster" 90 || fail "$name: scout 4 never joined"
+  wait_log "$WORK/$name-scout3.log" "in the roster" 30 || fail "$name: scout 3 never joined"
+  sleep 3
+  ip -n "$tag-$net-sb" link set "${tag}n${net}t4" down
+  local cut=$SECONDS
+  wait_log "$WORK/$name-world.log" "escort-scout-3 lost" 20 || fail "$name: the world did not drop scout 3 of the cut host"
+  wait_log "$WORK/$name-world.log" "escort-scout-4 lost" 20 || fail "$name: the world did not drop scout 4 of the cut host"
+  echo "$name: scouts of the cut host dropped $((SECONDS - cut)) s after the cut"
+  local rc=0; wait_pid "$world" 300 || rc=$?
+  ((rc == 0)) || fail "$name: escort-world exited $rc"
+  check_report "$WORK/$name.json"
+  jq -e '(.robots_lost // [3, 4] | map(if type == "object" then .id else . end) | sort) == [3, 4]' "$WORK/$name.json" >/dev/null ||
+    fail "$name: robots_lost is not scouts 3 and 4: $(jq -c .robots_lost "$WORK/$name.json")"
+  for pid in "$s3" "$s4"; do  # cut off from the world, they end on the clock timeout
+    rc=0; wait_pid "$pid" 30 || rc=$?
+    ((rc != 124)) || fail "$name: a scout of the cut host is still running"
+  done
+}
+
+export ESCORT_DOMAIN=$((ESCORT_DOMAIN + 1))
+t0=$SECONDS
+cut_mission 78 cut
+echo "one host cut off mid-mission: its scouts lost, goal reached ($((SECONDS - t0)) s)"
+
+# The same with a discovery server on the world's host and no multicast at all (the hub drops it).
+export ESCORT_DOMAIN=$((ESCORT_DOMAIN + 1))
+t0=$SECONDS
+hub_hosts 79 --delay 20 --loss 5 --seed 6 --no-multicast
+export ROS_DISCOVERY_SERVER="10.213.79.1:11811"
+start ds ip netns exec "$tag-79-world" fast-discovery-server -i 0 -l 10.213.79.1 -p 11811
+cut_mission 79 dscut
+echo "discovery server, multicast off, one host cut off: its scouts lost, goal reached ($((SECONDS - t0)) s; hub: $(cat "$WORK/hub79.stats" 2>/dev/null))"
 echo "ok"
