@@ -45,3 +45,9 @@ test-containers:
 .PHONY: test-netns-full
 test-netns-full: build
 	@cd $(BUILD) && ESCORT_NETNS_FULL=1 ctest --output-on-failure -R '^test_netns$$'
+
+# Scale: 64 scouts (the schema's maximum) on a small map, SCALE_RUNS times (default 8), each run
+# to the goal with every process exiting cleanly (tests/scale/test_scale.sh; root: private /dev/shm).
+.PHONY: test-scale
+test-scale: build
+	@ESCORT_BIN=$(abspath $(BUILD))/bin ESCORT_DOMAIN=152 SCALE_RUNS=$${SCALE_RUNS:-8} bash tests/scale/test_scale.sh

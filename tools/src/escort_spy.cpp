@@ -9,6 +9,7 @@
 #include <fastrtps/rtps/writer/WriterDiscoveryInfo.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
 #include <iostream>
@@ -280,6 +281,10 @@ int main(int argc, char** argv) {
     const auto sub = addOptions(app, o);
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
     escort::wire::installStopSignals();
+    // UDP unless told otherwise (ESCORT_TRANSPORT=shm: shared memory too): Fast DDS 2.9 keeps open
+    // every shared-memory port it sent to until it exits, so a spy attached across missions would
+    // keep each mission's port files in /dev/shm.
+    ::setenv("ESCORT_TRANSPORT", "udp", 0);
     const int d = escort::wire::resolveDomain(o.domain);
     if (*sub.list) return runList(d, o.list);
     if (*sub.echo) return runEcho(d, o.echo);

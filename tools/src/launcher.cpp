@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 
 #include "escort/app/cli.hpp"
@@ -143,6 +144,30 @@ int removeStaleShm(const std::set<std::string>& before) {
   int removed = 0;
   for (const auto& n : candidates) {
     if (in_use.count(n)) continue;
+    std::error_code e;
+    if (fs::remove(fs::path("/dev/shm") / n, e)) ++removed;
+  }
+  return removed;
+}
+
+// A clean exit leaves a participant's port file behind when another process still has it open
+// to write to: Fast DDS 2.9 caches every port it ever sent to until its participant ends (an
+// escort-spy, an outsider), and no process removes it after that (`fastdds shm clean` looks only
+// at ports with a lock file). Such a port has no listener, i.e. no "_el" lock file: remove the ones
+// this mission created on its domain's ports, even while mapped (their writer can never be heard).
+static int removeOrphanPorts(int domain, const std::set<std::string>& before) {
+  const eprosima::fastrtps::rtps::PortParameters port;
+  const unsigned first = port.portBase + port.domainIDGain * static_cast<unsigned>(domain);
+  const unsigned last = first + port.domainIDGain - 1;
+  const auto entries = shmEntries();
+  int removed = 0;
+  for (const auto& n : entries) {
+    constexpr std::string_view kPrefix = "fastrtps_port";
+    if (before.count(n) || n.rfind(kPrefix, 0) != 0 || n.size() == kPrefix.size()) continue;
+    const std::string digits = n.substr(kPrefix.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 5) continue;
+    const auto number = static_cast<unsigned>(std::stoul(digits));
+    if (number < first || number > last || entries.count(n + "_el")) continue;
     std::error_code e;
     if (fs::remove(fs::path("/dev/shm") / n, e)) ++removed;
   }
@@ -357,7 +382,7 @@ void Launcher::cleanShm() {
     waitpid(p, &s, 0);
   }
   monitor_.reset();  // our own participant goes too, then what nobody holds is stale
-  const int removed = removeStaleShm(shm_before_);
+  const int removed = removeStaleShm(shm_before_) + removeOrphanPorts(opt_.domain, shm_before_);
   if (!opt_.quiet && removed) std::printf("removed %d stale shared-memory files\n", removed);
 }
 
