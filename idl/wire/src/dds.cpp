@@ -5,6 +5,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -229,6 +230,10 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
   if (!publisher_ || !subscriber_) throw Error("DDS: cannot create publisher/subscriber for '" + name + "'");
 }
 
+std::chrono::milliseconds teardownLimit(int matched_endpoints) {
+  return std::min(kTeardownLimitMax, kTeardownLimit + kTeardownPerMatch * std::max(0, matched_endpoints));
+}
+
 void teardownWithWatchdog(const std::function<void()>& teardown, std::chrono::milliseconds limit,
                           const std::string& what) {
   std::mutex m;
@@ -266,13 +271,19 @@ Participant::~Participant() {
   for (auto* w : writers)  // a timeout here: some reader may miss the last samples
     okOrWarn(w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0)),
              "waiting for every reader on " + w->get_topic()->get_name() + " to acknowledge before teardown");
+  // Deleting unmatches every remote endpoint: at 64 scouts that outlasts a fixed limit under load.
+  int matched = 0;
+  for (auto* w : writers) matched += matchedReaders(w);
+  std::vector<DataReader*> readers;
+  if (okOrWarn(subscriber_->get_datareaders(readers), "listing the readers of '" + name + "' before teardown"))
+    for (auto* r : readers) matched += matchedWriters(r);
   teardownWithWatchdog(
       [&] {
         okOrWarn(participant_->delete_contained_entities(), "deleting the entities of participant '" + name + "'");
         okOrWarn(DomainParticipantFactory::get_instance()->delete_participant(participant_),
                  "deleting participant '" + name + "'");
       },
-      kTeardownLimit, "deleting participant '" + name + "'");
+      teardownLimit(matched), "deleting participant '" + name + "'");
 }
 
 Topic* Participant::makeTopic(const std::string& name, TypeSupport& type) {

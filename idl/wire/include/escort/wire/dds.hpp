@@ -59,8 +59,17 @@ void check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
 /// time only for each @p what (a call made every tick must not flood the log), and returns false.
 bool okOrWarn(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
 
-/// @brief How long a participant's teardown may take before the watchdog ends the process.
+/// @brief How long a participant's teardown may take before the watchdog ends the process, plus
+/// kTeardownPerMatch for each remote endpoint its own endpoints match (a 64-scout team's world
+/// unmatches about a thousand), up to kTeardownLimitMax (escort-launch SIGKILLs after 15 s).
 inline constexpr std::chrono::milliseconds kTeardownLimit{5000};
+/// @brief The teardown limit's share of one matched remote endpoint.
+inline constexpr std::chrono::milliseconds kTeardownPerMatch{10};
+/// @brief The longest teardown limit, whatever the number of matched endpoints.
+inline constexpr std::chrono::milliseconds kTeardownLimitMax{12000};
+
+/// @brief kTeardownLimit plus kTeardownPerMatch per matched remote endpoint, at most kTeardownLimitMax.
+std::chrono::milliseconds teardownLimit(int matched_endpoints);
 /// @brief The exit code of a process whose teardown the watchdog cut: escort::app::kExitFailure
 /// (escort_wire does not link escort_app), as a process that could not clean up did not succeed.
 inline constexpr int kExitTeardownHung = 1;
