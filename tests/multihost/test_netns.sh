@@ -8,8 +8,6 @@ if [[ $(id -u) -ne 0 ]] || ! command -v ip >/dev/null; then
   echo "SKIP: needs root and iproute2 to create network namespaces"
   exit 77
 fi
-command -v python3 >/dev/null || { echo "SKIP: needs python3 for the emulated links"; exit 77; }
-command -v jq >/dev/null || { echo "SKIP: needs jq to read the reports"; exit 77; }
 tag=e$$
 hosts=(world convoy scouts)
 namespaces=()
@@ -77,6 +75,9 @@ rc=0; wait_pid "$world2" 300 || rc=$?
 grep -q '"outcome": "goal_reached"' "$WORK/net2.json" || fail "second mission: $(head -3 "$WORK/net2.json")"
 echo "scout killed on its host: dropped, goal reached"
 
+for tool in python3 jq; do  # scripts/debian-packages.txt has both
+  command -v "$tool" >/dev/null || { echo "SKIP: the network faults need $tool"; exit 77; }
+done
 # ---- Network faults. Hosts $tag-NET-{world,convoy,sa,sb} on 10.213.NET.0/24, joined by linkemu.
 hub_hosts() {  # hub_hosts NET LINKEMU-OPTION...: the four hosts and their links (the hub runs until cleanup)
   local net=$1 n=1 h; shift
