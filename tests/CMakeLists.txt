@@ -28,3 +28,7 @@ set_tests_properties(test_install PROPERTIES
   ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin;ESCORT_BUILD_DIR=${CMAKE_BINARY_DIR};ESCORT_DOMAIN=68;ESCORT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   TIMEOUT 300 LABELS integration RUN_SERIAL TRUE)
 add_subdirectory(experiment)
+
+# The Fast DDS 2.9 lease check without its teardown race is linked into every DDS program.
+add_test(NAME test_pdp_interposed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scale/test_pdp_interposed.sh)
+set_tests_properties(test_pdp_interposed PROPERTIES ENVIRONMENT "ESCORT_BIN=${CMAKE_BINARY_DIR}/bin" SKIP_RETURN_CODE 77)
