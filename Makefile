@@ -63,3 +63,16 @@ test-asan: deps
 
 fuzz: deps
 	@FUZZ_TIME=$(FUZZ_TIME) ESCORT_FUZZ_BUILD=$(BUILD)/fuzz tests/fuzz/run.sh
+
+# Network faults in full (tests/multihost/test_netns.sh with ESCORT_NETNS_FULL=1, root, ~2-3 min):
+# delayed lossy links, a host cut off mid-mission, the same over a discovery server without
+# multicast. `make test` runs the delayed lossy links only.
+.PHONY: test-netns-full
+test-netns-full: build
+	@cd $(BUILD) && ESCORT_NETNS_FULL=1 ctest --output-on-failure -R '^test_netns$$'
+
+# Scale: 64 scouts (the schema's maximum) on a small map, SCALE_RUNS times (default 8), each run
+# to the goal with every process exiting cleanly (tests/scale/test_scale.sh; root: private /dev/shm).
+.PHONY: test-scale
+test-scale: build
+	@ESCORT_BIN=$(abspath $(BUILD))/bin ESCORT_DOMAIN=152 SCALE_RUNS=$${SCALE_RUNS:-8} bash tests/scale/test_scale.sh
