@@ -22,6 +22,10 @@ add_executable(escort-ctl src/escort_ctl.cpp)
 target_link_libraries(escort-ctl PRIVATE escort::wire escort::app nlohmann_json::nlohmann_json)
 
 install(TARGETS escort-map escort-spy escort-sim escort-launch escort-ctl)
+# escort-pki (scripts/, DDS Security's key material): beside the programs in the build and install trees.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/escort-pki ${CMAKE_BINARY_DIR}/bin/escort-pki SYMBOLIC)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/escort-pki TYPE BIN)
 
 # escort-experiment: the paper's studies (section V) on worker processes, their CSV files and figures.
 add_executable(escort-experiment

@@ -4,6 +4,7 @@
 #include "convoy_app.hpp"
 #include "escort/app/cli.hpp"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/security.hpp"
 
 int main(int argc, char** argv) {
   return escort::app::runMain("escort-convoy", [&] {
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
     escort::app::addConfigOptions(app, cfg);
     std::optional<int> domain;
     escort::robots::ConvoyOptions opt;
+    std::optional<std::string> security;
+    escort::app::addSecurityOption(app, security);
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
     app.add_option("--wait", opt.wait_s, "seconds to wait for the world")->capture_default_str();
     app.add_option("--report-wait", opt.report_wait_s, "seconds to wait for a scout's reports of a tick")
@@ -24,6 +27,7 @@ int main(int argc, char** argv) {
     opt.clock_timeout_s = config.getDouble("mission.clock_timeout");
     escort::wire::installStopSignals();
     opt.domain = escort::wire::resolveDomain(domain);
+    escort::wire::enableSecurity(security, "convoy");
     escort::robots::ConvoyApp convoy(params, opt);
     return convoy.run();
   });

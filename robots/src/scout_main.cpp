@@ -3,6 +3,7 @@
 
 #include "escort/app/cli.hpp"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/security.hpp"
 #include "scout_app.hpp"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
     escort::app::addConfigOptions(app, cfg);
     std::optional<int> domain;
     escort::robots::ScoutOptions opt;
+    std::optional<std::string> security;
+    escort::app::addSecurityOption(app, security);
     app.add_option("--id", opt.id, "scout id, 1..64")->required()->check(CLI::Range(1, 64));
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
     app.add_option("--wait", opt.wait_s, "seconds to wait for the world")->capture_default_str();
@@ -23,6 +26,7 @@ int main(int argc, char** argv) {
     opt.clock_timeout_s = config.getDouble("mission.clock_timeout");
     escort::wire::installStopSignals();
     opt.domain = escort::wire::resolveDomain(domain);
+    escort::wire::enableSecurity(security, escort::wire::robotIdentity(opt.id));
     escort::robots::ScoutApp scout(params, opt);
     return scout.run();
   });

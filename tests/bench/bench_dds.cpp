@@ -1,7 +1,9 @@
 // escort-bench-dds: the default mission over DDS (escort-launch: world, convoy, 8 scouts in
 // lockstep) against the same mission in one process (MissionRunner), interleaved in one run; tick round-trip
 // percentiles; resident memory per scout process; and whether 32 scouts complete a mission on this
-// machine. The last line of output is one JSON object.
+// machine. With --security, the same DDS mission with DDS Security on (keys by escort-pki), each
+// secure run beside a plain one, and what security costs per tick and per sample written. The last
+// line of output is one JSON object.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -10,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -55,7 +58,8 @@ double median(std::vector<double> v) {
 
 struct Options {
   int domain = 90, runs = 3;
-  bool big = true;  ///< also the 32-scout mission
+  bool big = true;        ///< also the 32-scout mission
+  bool security = false;  ///< also the secure mission
 };
 
 // The command line; an exit code when the program should stop (--help, a bad argument).
@@ -68,10 +72,13 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
       o.runs = std::max(1, std::stoi(argv[++i]));
     else if (a == "--no-32")
       o.big = false;
+    else if (a == "--security")
+      o.security = true;
     else if (a == "--help" || a == "-h") {
-      std::cout << "escort-bench-dds [--domain D] [--runs N] [--no-32]: DDS lockstep vs one process on the default\n"
-                   "mission (N DDS runs, default 3, each between two one-process runs; the ratio of the medians),\n"
-                   "tick round trip, scout memory, 32 scouts; the last line is a JSON object.\n";
+      std::cout << "escort-bench-dds [--domain D] [--runs N] [--no-32] [--security]: DDS lockstep vs one process on\n"
+                   "the default mission (N DDS runs, default 3, each between two one-process runs; the ratio of the\n"
+                   "medians), tick round trip, scout memory, 32 scouts; --security: also N secure DDS runs, each\n"
+                   "after a plain one, and their ratio. The last line is a JSON object.\n";
       return 0;
     } else {
       std::cerr << "escort-bench-dds: unknown argument " << a << "\n";
@@ -84,6 +91,7 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
 // What the interleaved runs measured.
 struct Samples {
   std::vector<double> sim_runs, dds_runs, dds_walls, rtt50, rtt99, rtt_mean, slow_share;
+  std::vector<double> secure_runs, secure_rtt50, ticks;  // --security
   nlohmann::json sim_report;
   int rc = 0;
   bool identical = true;
@@ -99,6 +107,26 @@ void runSim(Samples& s) {
   sim.run();
   s.sim_runs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   s.sim_report = nlohmann::json::parse(escort::app::reportJson(sim));
+}
+
+// The secure run after DDS run @p r: escort-launch --security @p keys, its figures added to @p s.
+void runSecure(const fs::path& bin, const fs::path& work, const fs::path& keys, int domain, int r, Samples& s) {
+  std::fprintf(stderr, "escort-bench-dds: the same mission over DDS with DDS Security, run %d ...\n", r + 1);
+  const int rc =
+      run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain), "--security", keys.string(),
+           "--report", (work / "secure.json").string(), "--stats", (work / "secure-stats.json").string(), "--logs",
+           (work / ("logs-secure-" + std::to_string(r))).string()},
+          work / "launch-secure.log");
+  if (rc != 0) s.rc = rc;
+  const auto stats = readJson(work / "secure-stats.json");
+  if (stats.is_object()) {
+    s.secure_runs.push_back(stats["mission_s"].get<double>());
+    s.secure_rtt50.push_back(stats["tick_rtt_p50_us"].get<double>());
+    s.ticks.push_back(stats["ticks"].get<double>());
+  }
+  s.identical = s.identical && readJson(work / "secure.json") == s.sim_report;
+  fs::remove(work / "secure-stats.json");
+  fs::remove(work / "secure.json");
 }
 
 // DDS run @p r (of @p runs): escort-launch with 8 scouts, its figures added to @p s.
@@ -169,7 +197,29 @@ nlohmann::ordered_json summary(const Samples& s, const Big& b) {
   j["scout_rss_mb"] = s.scout_rss;
   j["scouts32_completed"] = b.completed;
   j["scouts32_wall_s"] = b.wall_s;
+  if (!s.secure_runs.empty()) {
+    const double secure_s = median(s.secure_runs), ticks = median(s.ticks);
+    // Samples written a tick in lockstep: the clock, 9 poses, 8 reports, the team (plans and status aside).
+    constexpr double kSamplesPerTick = 1 + 9 + 8 + 1;
+    const double extra_us_tick = ticks > 0 ? (secure_s - mission_s) / ticks * 1e6 : 0.0;
+    j["secure_mission_s"] = secure_s;
+    j["secure_runs_s"] = s.secure_runs;
+    j["secure_over_dds_ratio"] = mission_s > 0 ? secure_s / mission_s : 0.0;
+    j["secure_tick_rtt_p50_us"] = median(s.secure_rtt50);
+    j["secure_extra_us_per_tick"] = extra_us_tick;
+    j["secure_extra_us_per_sample"] = extra_us_tick / kSamplesPerTick;
+  }
   return j;
+}
+
+// A key directory for the default mission (8 scouts) by escort-pki, beside this program.
+fs::path makeKeys(const fs::path& bin, const fs::path& work) {
+  const fs::path keys = work / "keys";
+  if (run({(bin / "escort-pki").string(), "init", keys.string(), "--scouts", "8"}, work / "pki.log") != 0) {
+    std::fprintf(stderr, "escort-bench-dds: escort-pki failed (%s)\n", (work / "pki.log").c_str());
+    std::exit(1);
+  }
+  return keys;
 }
 
 }  // namespace
@@ -186,7 +236,11 @@ int main(int argc, char** argv) {
   // medians.
   Samples s;
   runSim(s);
-  for (int r = 0; r < o.runs; ++r) runDds(bin, work, o.domain, r, o.runs, s);
+  const fs::path keys = o.security ? makeKeys(bin, work) : fs::path();
+  for (int r = 0; r < o.runs; ++r) {
+    runDds(bin, work, o.domain, r, o.runs, s);
+    if (o.security) runSecure(bin, work, keys, o.domain + 2, r, s);
+  }
   const Big b = o.big ? run32(bin, work, o.domain + 1) : Big{};
 
   const auto j = summary(s, b);

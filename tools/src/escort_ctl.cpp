@@ -12,6 +12,7 @@
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/convert.hpp"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/security.hpp"
 #include "escort/wire/take.hpp"
 
 namespace {
@@ -37,6 +38,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     std::optional<int> domain;
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
+    std::optional<std::string> security;
+    escort::app::addSecurityOption(app, security);
     escort::app::ConfigOptions cfg;
     auto* set = app.add_subcommand("set", "change planner weights mid-mission, e.g. set weights.distance_transform=2");
     std::vector<std::string> assignments;
@@ -50,6 +53,7 @@ int main(int argc, char** argv) {
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
 
     escort::wire::installStopSignals();
+    escort::wire::enableSecurity(security, "operator");
     escort::wire::Participant p(escort::wire::resolveDomain(domain), "escort-ctl");
     auto* topic = p.topic<escort::msg::ParamsPubSubType>(escort::wire::topic::kParams);
     auto* reader = p.reader(topic);

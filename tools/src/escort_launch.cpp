@@ -13,6 +13,7 @@
 #include "escort/app/cli.hpp"
 #include "escort/core/error.hpp"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/security.hpp"
 #include "launcher.hpp"
 
 namespace {
@@ -30,6 +31,7 @@ struct Args {
   std::string report_file, picture_file, stats_file, rss_file, map_file, log_dir, sched;
   std::vector<std::string> kills;
   double wall_limit = 600;
+  std::optional<std::string> security;
 };
 
 void addOptions(CLI::App& app, Args& a) {
@@ -58,6 +60,7 @@ void addOptions(CLI::App& app, Args& a) {
                  "scheduling policy of the processes: batch (default in lockstep: fewer preemptions, more "
                  "throughput) or other (default with --rate: lowest latency)")
       ->check(CLI::IsMember({"batch", "other"}));
+  escort::app::addSecurityOption(app, a.security);  // passed on; the launcher itself is the monitor
   app.add_flag("--clean-shm", a.clean_only,
                "only remove the Fast DDS shared-memory files in /dev/shm that no process holds, and exit");
 }
@@ -102,6 +105,8 @@ escort::tools::LaunchOptions launchOptions(Args& a) {
   o.sched = a.sched;
   o.wall_limit_s = a.wall_limit;
   o.quiet = a.quiet;
+  escort::wire::enableSecurity(a.security, "monitor");  // checks the key directory before anything starts
+  if (const auto& files = escort::wire::securityInUse()) o.security_dir = files->identity_ca.parent_path().string();
   return o;
 }
 

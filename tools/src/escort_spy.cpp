@@ -22,6 +22,7 @@
 #include "escort/core/error.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/security.hpp"
 #include "escort/wire/take.hpp"
 
 using namespace std::chrono_literals;
@@ -159,6 +160,7 @@ struct PubOptions {
 };
 struct Options {
   std::optional<int> domain;
+  std::optional<std::string> security;
   ListOptions list;
   EchoOptions echo;
   HzOptions hz;
@@ -172,6 +174,7 @@ struct Subcommands {
 Subcommands addOptions(CLI::App& app, Options& o) {
   app.require_subcommand(1);
   app.add_option("--domain", o.domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
+  escort::app::addSecurityOption(app, o.security);  // as the monitor: reads every topic, writes none
   Subcommands sub{};
   sub.list = app.add_subcommand("list", "list the participants and topics seen on the domain");
   sub.list->add_option("--seconds", o.list.seconds, "how long to listen")->capture_default_str();
@@ -281,6 +284,7 @@ int main(int argc, char** argv) {
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
     escort::wire::installStopSignals();
     const int d = escort::wire::resolveDomain(o.domain);
+    escort::wire::enableSecurity(o.security, "monitor");
     if (*sub.list) return runList(d, o.list);
     if (*sub.echo) return runEcho(d, o.echo);
     if (*sub.wait) return runWait(d, o.wait);

@@ -198,6 +198,7 @@ std::vector<std::string> Launcher::commonArgs() const {
   for (const auto& s : opt_.sets) common.insert(common.end(), {"--set", s});
   common.insert(common.end(), {"--set", "mission.scouts=" + std::to_string(opt_.scouts)});
   if (opt_.seed) common.insert(common.end(), {"--set", "mission.seed=" + std::to_string(*opt_.seed)});
+  if (!opt_.security_dir.empty()) common.insert(common.end(), {"--security", opt_.security_dir});
   return common;
 }
 

@@ -32,6 +32,7 @@ struct LaunchOptions {
   std::map<int, long> kill_at;                               ///< scout id -> tick at which to SIGKILL it
   std::string sched;                                         ///< "batch", "other"; empty: batch in lockstep
   double wall_limit_s = 600;                                 ///< seconds the whole mission may take
+  std::string security_dir;                                  ///< --security, passed on; empty: none
   bool quiet = false;
 };
 

@@ -6,6 +6,7 @@
 #include "escort/core/map_generator.hpp"
 #include "escort/core/render.hpp"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/security.hpp"
 #include "world_app.hpp"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
     std::string map_file;
     escort::world::WorldOptions opt;
     bool lockstep = false;
+    std::optional<std::string> security;
+    escort::app::addSecurityOption(app, security);
     app.add_option("--seed", seed, "mission seed (mission.seed)")->check(CLI::Range(0LL, 4294967295LL));
     app.add_option("--map", map_file, "8-bit terrain PNG instead of a generated map")->excludes("--seed");
     app.add_option("--domain", domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
     if (seed) config.set("mission.seed", std::to_string(*seed));
     if (scouts) config.set("mission.scouts", std::to_string(*scouts));
     opt.domain = escort::wire::resolveDomain(domain);
+    escort::wire::enableSecurity(security, "world");
     opt.scouts = static_cast<int>(config.getInt("mission.scouts"));
     opt.rate_hz = rate;
     auto map =

@@ -13,6 +13,11 @@ void addConfigOptions(CLI::App& app, ConfigOptions& options) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+void addSecurityOption(CLI::App& app, std::optional<std::string>& dir) {
+  app.add_option("--security", dir,
+                 "DDS Security: the key directory of escort-pki init (default: $ESCORT_SECURITY; none: no security)");
+}
+
 std::optional<int> parseArgs(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);

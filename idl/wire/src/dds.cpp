@@ -19,11 +19,13 @@
 #include <iterator>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <thread>
 #include <vector>
 
 #include "escort/core/data_dir.hpp"
 #include "escort/core/error.hpp"
+#include "escort/wire/security.hpp"
 
 namespace escort::wire {
 
@@ -181,6 +183,97 @@ int waitMatched(DataReader* reader, int count, double max_s, const std::function
   return waitFor([reader] { return matchedWriters(reader); }, count, max_s, idle);
 }
 
+namespace detail {
+// With security on, the participant's listener: it tells once per remote participant that it
+// failed authentication (Fast DDS retries the handshake, and an outsider's every retry would be
+// a line), and hands everything else to the application's listener, if any.
+class SecurityLog : public DomainParticipantListener {
+ public:
+  SecurityLog(std::string name, DomainParticipantListener* app) : name_(std::move(name)), app_(app) {}
+
+  void onParticipantAuthentication(DomainParticipant* p,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    using A = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+    if (info.status == A::UNAUTHORIZED_PARTICIPANT) {
+      std::lock_guard lock(mutex_);
+      if (refused_.insert(info.guid.guidPrefix).second) {
+        std::ostringstream guid;
+        guid << info.guid.guidPrefix;
+        std::fprintf(stderr,
+                     "%s: security: refused participant %s: it failed authentication (no certificate of the "
+                     "mission's CA, or permissions not signed by the mission)\n",
+                     name_.c_str(), guid.str().c_str());
+      }
+    }
+    if (app_) app_->onParticipantAuthentication(p, std::move(info));
+  }
+
+  // The application's listener sees every other callback as if it were the participant's own.
+  void on_participant_discovery(DomainParticipant* p, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& i) override {
+    if (app_) app_->on_participant_discovery(p, std::move(i));
+  }
+  void on_subscriber_discovery(DomainParticipant* p, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& i) override {
+    if (app_) app_->on_subscriber_discovery(p, std::move(i));
+  }
+  void on_publisher_discovery(DomainParticipant* p, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& i) override {
+    if (app_) app_->on_publisher_discovery(p, std::move(i));
+  }
+  void on_publication_matched(DataWriter* w, const PublicationMatchedStatus& s) override {
+    if (app_) app_->on_publication_matched(w, s);
+  }
+  void on_offered_deadline_missed(DataWriter* w, const OfferedDeadlineMissedStatus& s) override {
+    if (app_) app_->on_offered_deadline_missed(w, s);
+  }
+  void on_offered_incompatible_qos(DataWriter* w, const OfferedIncompatibleQosStatus& s) override {
+    if (app_) app_->on_offered_incompatible_qos(w, s);
+  }
+  void on_liveliness_lost(DataWriter* w, const LivelinessLostStatus& s) override {
+    if (app_) app_->on_liveliness_lost(w, s);
+  }
+  void on_subscription_matched(DataReader* r, const SubscriptionMatchedStatus& s) override {
+    if (app_) app_->on_subscription_matched(r, s);
+  }
+  void on_requested_deadline_missed(DataReader* r, const RequestedDeadlineMissedStatus& s) override {
+    if (app_) app_->on_requested_deadline_missed(r, s);
+  }
+  void on_liveliness_changed(DataReader* r, const LivelinessChangedStatus& s) override {
+    if (app_) app_->on_liveliness_changed(r, s);
+  }
+  void on_sample_rejected(DataReader* r, const SampleRejectedStatus& s) override {
+    if (app_) app_->on_sample_rejected(r, s);
+  }
+  void on_requested_incompatible_qos(DataReader* r, const RequestedIncompatibleQosStatus& s) override {
+    if (app_) app_->on_requested_incompatible_qos(r, s);
+  }
+  void on_sample_lost(DataReader* r, const SampleLostStatus& s) override {
+    if (app_) app_->on_sample_lost(r, s);
+  }
+  void on_inconsistent_topic(Topic* t, InconsistentTopicStatus s) override {
+    if (app_) app_->on_inconsistent_topic(t, s);
+  }
+
+ private:
+  std::string name_;
+  DomainParticipantListener* app_;
+  std::mutex mutex_;
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> refused_;
+};
+}  // namespace detail
+
+namespace {
+// With security on (enableSecurity()), the plugins' properties and the listener that logs the
+// refused participants; returns the listener the participant gets.
+DomainParticipantListener* applySecurity(DomainParticipantQos& qos, const std::string& name,
+                                         DomainParticipantListener* listener,
+                                         std::unique_ptr<detail::SecurityLog>& log) {
+  const auto& files = securityInUse();
+  if (!files) return listener;
+  addSecurityProperties(*files, qos.properties());
+  log = std::make_unique<detail::SecurityLog>(name, listener);
+  return log.get();
+}
+}  // namespace
+
 Participant::Participant(int domain, const std::string& name, DomainParticipantListener* listener) : domain_(domain) {
   loadProfiles();
 #ifdef ESCORT_TID_CACHE
@@ -216,11 +309,15 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
   }
   // Not data_on_readers nor data_available: Fast DDS would route every reader's data to the
   // participant's listener (data_on_readers even instead of a reader's own on_data_available).
+  auto* const app_listener = listener;
+  listener = applySecurity(qos, name, app_listener, security_log_);
   participant_ = factory->create_participant(
       domain, qos, listener,
-      listener ? StatusMask::all() >> StatusMask::data_on_readers() >> StatusMask::data_available()
-               : StatusMask::none());
-  if (!participant_) throw Error("DDS: cannot create participant '" + name + "' on domain " + std::to_string(domain));
+      app_listener ? StatusMask::all() >> StatusMask::data_on_readers() >> StatusMask::data_available()
+                   : StatusMask::none());
+  if (!participant_)
+    throw Error("DDS: cannot create participant '" + name + "' on domain " + std::to_string(domain) +
+                (security_log_ ? " (DDS Security refused it: Fast DDS's message above says why)" : ""));
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw Error("DDS: cannot create publisher/subscriber for '" + name + "'");

@@ -5,6 +5,7 @@
 
 #include "escort/core/config.hpp"
 #include "escort/core/error.hpp"
+#include "escort/wire/security.hpp"
 
 namespace escort::wire {
 
@@ -304,6 +305,7 @@ Reason RevisionGate::accept(std::uint64_t revision) {
 
 Reason IdentityTable::claim(int robot_id, const Guid& writer) {
   if (robot_id < 0) return Reason::BAD_ID;
+  if (!mayBeRobot(robot_id, writer.guidPrefix)) return Reason::WRONG_WRITER;  // with security: not its certificate
   std::lock_guard lock(mutex_);
   auto [it, fresh] = owner_.try_emplace(robot_id, writer.guidPrefix);
   return fresh || it->second == writer.guidPrefix ? Reason::OK : Reason::WRONG_WRITER;

@@ -29,6 +29,11 @@ struct ConfigOptions {
 /// @brief Adds --config FILE and repeatable --set key=value to @p app.
 void addConfigOptions(CLI::App& app, ConfigOptions& options);
 
+/// @brief Adds --security DIR to @p app: the DDS Security key directory scripts/escort-pki made
+/// (default: $ESCORT_SECURITY; neither: no security). The program hands @p dir to
+/// escort::wire::enableSecurity() with its identity.
+void addSecurityOption(CLI::App& app, std::optional<std::string>& dir);
+
 /// @brief Parses the command line; on --help prints help and returns 0, on a parse error prints it
 /// and returns kExitBadInput; returns nullopt when the program should go on.
 std::optional<int> parseArgs(CLI::App& app, int argc, char** argv);

@@ -90,12 +90,17 @@ int waitMatched(eprosima::fastdds::dds::DataWriter* writer, int count, double ma
 int waitMatched(eprosima::fastdds::dds::DataReader* reader, int count, double max_s,
                 const std::function<void()>& idle = {});
 
+namespace detail {
+class SecurityLog;  // dds.cpp: says once per remote participant that it failed authentication
+}
+
 /// @brief One DomainParticipant with one publisher and one subscriber, owned for its lifetime.
 ///
 /// Loads the QoS profiles once per process. The participant profile is "escort_participant", or
 /// "escort_participant_udp" when $ESCORT_TRANSPORT is "udp" (no shared memory: separate hosts,
 /// network namespaces, containers). $ESCORT_TRANSPORT=lossy:P (tests) sends over Fast DDS's test
-/// UDP transport, which drops P % of the user-data messages.
+/// UDP transport, which drops P % of the user-data messages. After enableSecurity()
+/// (security.hpp) it joins with DDS Security on, as that identity.
 class Participant {
  public:
   /// @brief Joins @p domain as @p name. @throws escort::Error when any entity cannot be created.
@@ -131,6 +136,7 @@ class Participant {
   eprosima::fastdds::dds::Topic* makeTopic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);
 
   int domain_;
+  std::unique_ptr<detail::SecurityLog> security_log_;  // the participant's listener when security is on
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

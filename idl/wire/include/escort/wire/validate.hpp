@@ -152,7 +152,8 @@ class IdentityTable {
  public:
   using Guid = eprosima::fastrtps::rtps::GUID_t;
   /// @brief Binds @p robot_id to @p writer's participant if free; WRONG_WRITER if another
-  /// participant holds it, BAD_ID if it is negative.
+  /// participant holds it or, with security on, @p writer did not authenticate with robot
+  /// @p robot_id's certificate (mayBeRobot, security.hpp); BAD_ID if it is negative.
   Reason claim(int robot_id, const Guid& writer);
   /// @brief OK if @p robot_id is bound to @p writer's participant; WRONG_WRITER otherwise (also when unbound).
   Reason check(int robot_id, const Guid& writer) const;
