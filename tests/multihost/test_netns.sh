@@ -71,4 +71,18 @@ wait_log "$WORK/world2.log" "escort-scout-2 lost" 15 || fail "the world did not 
 rc=0; wait_pid "$world2" 300 || rc=$?
 ((rc == 0)) || fail "escort-world (second mission) exited $rc"
 grep -q '"outcome": "goal_reached"' "$WORK/net2.json" || fail "second mission: $(head -3 "$WORK/net2.json")"
+
+# The first mission again with DDS Security on (issue 17): every host its identities, same report.
+"$BIN/escort-pki" init "$WORK/keys" --scouts 3 >/dev/null || fail "escort-pki"
+export ESCORT_DOMAIN=$((ESCORT_DOMAIN + 1)) ESCORT_SECURITY=$WORK/keys
+start sworld ip netns exec "$tag-world" "$BIN/escort-world" --seed 3 --scouts 3 --report "$WORK/secure.json" --wait 60
+sworld=${PIDS[-1]}
+start sconvoy ip netns exec "$tag-convoy" "$BIN/escort-convoy" --set mission.seed=3 --wait 60
+for id in 1 2 3; do
+  start "sscout$id" ip netns exec "$tag-scouts" "$BIN/escort-scout" --id "$id" --set mission.scouts=3 --set mission.seed=3 --wait 60
+done
+rc=0; wait_pid "$sworld" 300 || rc=$?
+((rc == 0)) || fail "the secure escort-world exited $rc"
+diff "$WORK/sim.json" "$WORK/secure.json" || fail "the secure report across hosts differs from the one-process run"
+echo "three hosts with DDS Security: identical report"
 echo "ok"

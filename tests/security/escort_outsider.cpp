@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -40,17 +41,20 @@ struct Options {
 // One mission topic: a reader made on request, counting what it takes, and a forged-sample writer.
 struct Endpoint {
   std::function<fdds::Topic*(wire::Participant&)> topic;
-  std::function<long(fdds::DataReader*)> take;
+  std::function<long(fdds::DataReader*, const eprosima::fastrtps::rtps::GuidPrefix_t&)> take;
   std::function<bool(fdds::DataWriter*, long)> forge;
 };
 
 template <typename PubSubType, typename T>
 Endpoint endpoint(const char* name, std::function<void(T&, long)> fill) {
   return {[name](wire::Participant& p) { return p.topic<PubSubType>(name); },
-          [](fdds::DataReader* r) {
-            long n = 0;
+          [](fdds::DataReader* r, const eprosima::fastrtps::rtps::GuidPrefix_t& own) {
+            long n = 0;  // the mission's samples: not this participant's own forgeries
+            const auto count = [&](const fdds::SampleInfo& info) {
+              n += info.sample_identity.writer_guid().guidPrefix != own;
+            };
             wire::takeEach<T>(
-                r, [&](const T&, const fdds::SampleInfo&) { ++n; }, [&](const fdds::SampleInfo&) { ++n; });
+                r, [&](const T&, const fdds::SampleInfo& info) { count(info); }, count);
             return n;
           },
           [fill](fdds::DataWriter* w, long i) {
@@ -141,7 +145,7 @@ nlohmann::ordered_json run(const Options& o) {
   const auto until = SteadyClock::now() + std::chrono::duration<double>(o.seconds);
   for (long i = 0; SteadyClock::now() < until && !wire::stopRequested(); ++i) {
     for (const auto& [name, r] : readers)
-      if (r) received[name] += endpoints().at(name).take(r);
+      if (r) received[name] += endpoints().at(name).take(r, p.get()->guid().guidPrefix);
     for (const auto& [name, w] : writers) {
       if (!w) continue;
       matched[name] = std::max<long>(matched[name], wire::matchedReaders(w) - (readers.at(name) ? 1 : 0));
@@ -155,6 +159,9 @@ nlohmann::ordered_json run(const Options& o) {
   long total = 0;
   for (const auto& [name, n] : received) total += n;
   j["received_total"] = total;
+  std::ostringstream guid;  // as the mission's processes log it
+  guid << p.get()->guid().guidPrefix;
+  j["guid"] = guid.str();
   return j;
 }
 

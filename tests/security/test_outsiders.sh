@@ -36,9 +36,9 @@ sign "$WORK/lax.xml" "$WORK/lax.p7s"
 
 "$BIN/escort-sim" -q "${MISSION[@]}" --report "$WORK/sim.json" >/dev/null || fail "escort-sim"
 
-outsider() {  # outsider NAME ARGS...: an outsider that forges on every topic it may try
+outsider() {  # outsider NAME ARGS...: an outsider that forges params, plans and a scout's hello
   start "$1" "$BIN/escort-outsider" --seconds 600 --out "$WORK/$1.json" --write escort/params --write escort/plan \
-    --write escort/clock --write escort/pose "${@:2}"
+    --write escort/pose "${@:2}"
 }
 finish() {  # finish NAME...: stops the outsiders, waits for their JSON
   local i
@@ -50,13 +50,13 @@ field() { python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(eva
 outsider nocert
 outsider otherca --security "$WORK/other" --identity scout-1
 outsider denied --security "$K" --identity intruder --governance "$WORK/lax.p7s"
-outsider scout --security "$K" --identity scout-1
+outsider scout --security "$K" --identity scout-1 --write escort/clock
 sleep 3
 timeout -k 10 300 "$BIN/escort-launch" "${MISSION[@]}" --security "$K" --report "$WORK/secure.json" \
   --logs "$WORK/logs" >"$WORK/launch.log" 2>&1 || fail "the secure mission failed: $(tail -n 20 "$WORK/launch.log")"
 finish nocert otherca denied scout
-for n in nocert otherca denied scout; do
-  echo "$n: $(cat "$WORK/$n.json")"
+for n in nocert otherca denied scout; do echo "$n: $(cat "$WORK/$n.json")"; done
+for n in nocert otherca denied; do  # (scout-1's identity may read, and its pose writer match: it is a scout)
   [[ $(field "$WORK/$n.json" 'j["received_total"]') == 0 ]] || fail "outsider $n received mission samples"
   [[ $(field "$WORK/$n.json" 'sum(j["matched_readers"].values())') == 0 ]] || fail "a mission reader matched outsider $n"
 done
@@ -70,17 +70,28 @@ import json, sys
 sim, sec = (json.load(open(f)) for f in sys.argv[1:])
 rejected = sec.pop("rejected", {})
 sim.pop("rejected", None)
-assert sim == sec, "the reports differ"
+diff = {k: (sim.get(k), sec.get(k)) for k in sim.keys() | sec.keys() if sim.get(k) != sec.get(k)}
+assert not diff, f"the reports differ: {diff}"
 assert rejected.get("escort/pose", {}).get("wrong_writer", 0) > 0, f"no forged hello rejected: {rejected}"
 print("secure mission: escort-sim's report; rejected", rejected)
 EOF
 
-# Once per offender: each refused participant is named once in the world's log.
-grep "security: refused participant" "$WORK/logs/escort-world.log" >"$WORK/refused.txt" || true
-echo "the world refused: $(wc -l <"$WORK/refused.txt") participant(s)"
-cat "$WORK/refused.txt"
-[[ -s $WORK/refused.txt ]] || fail "the world logged no refused participant"
-[[ -z $(awk '{print $5}' "$WORK/refused.txt" | sort | uniq -d) ]] || fail "a participant was logged more than once"
+# Once per offender: the outsiders that fail authentication (nocert, otherca) are named once in the
+# world's and the convoy's logs; access control's refusals of the denied outsider's endpoints
+# (Fast DDS names only the local endpoint) once per local endpoint, not per announcement.
+for p in world convoy; do
+  grep "security: refused" "$WORK/logs/escort-$p.log" >"$WORK/refused-$p.txt" || true
+  echo "escort-$p:" && cat "$WORK/refused-$p.txt"
+  for n in nocert otherca; do
+    g=$(field "$WORK/$n.json" 'j["guid"]')
+    [[ $(grep -c "participant $g" "$WORK/refused-$p.txt") == 1 ]] || fail "escort-$p did not log outsider $n ($g) once"
+  done
+  grep "security: access control refused" "$WORK/logs/escort-$p.log" >"$WORK/denied-$p.txt" || true
+  cat "$WORK/denied-$p.txt"
+  [[ -s $WORK/denied-$p.txt ]] || fail "escort-$p logged no access-control refusal"
+  [[ -z $(sort "$WORK/denied-$p.txt" | uniq -d) ]] || fail "escort-$p logged a refusal twice"
+  grep -q "Security manager returns an error" "$WORK/logs/escort-$p.log" && fail "escort-$p let Fast DDS repeat its refusals"
+done
 
 # Without security the same nocert outsider gets in.
 PIDS=()

@@ -11,11 +11,16 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutConsumer.hpp>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 
 namespace escort::wire {
 
@@ -135,6 +140,31 @@ Name subjectOf(X509_NAME* own, const std::string& cn) {
   return n;
 }
 
+// Fast DDS's own log (stdout) with its security errors said once: it repeats them for each
+// re-announcement of a refused participant's endpoints. Its access-control refusal names only our
+// own endpoint ("Security manager returns an error for writer GUID", the local one): that is told
+// once per local endpoint; any other security error once per text.
+class SecurityLogOnce : public eprosima::fastdds::dds::StdoutConsumer {
+ public:
+  void Consume(const eprosima::fastdds::dds::Log::Entry& e) override {
+    const std::string category = e.context.category ? e.context.category : "";
+    static constexpr const char* kRefused = "Security manager returns an error for ";
+    const auto at = e.message.find(kRefused);
+    if (category.find("SECURITY") == std::string::npos && at == std::string::npos) return StdoutConsumer::Consume(e);
+    std::lock_guard lock(mutex_);
+    if (!said_.insert(e.message).second) return;
+    if (at != std::string::npos)
+      std::fprintf(stderr, "%s: security: access control refused a remote endpoint for our %s\n",
+                   program_invocation_short_name, e.message.substr(at + std::strlen(kRefused)).c_str());
+    else
+      StdoutConsumer::Consume(e);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::set<std::string> said_;
+};
+
 constexpr int kMaxRobotId = 64;  // the schema's largest scout id (mission.scouts)
 
 struct State {
@@ -197,6 +227,11 @@ void useSecurityFiles(SecurityFiles files) {
       s.robot_prefix[id] = prefixOf(name.get());
   s.files = std::move(files);
   state() = std::move(s);
+  static std::once_flag once;
+  std::call_once(once, [] {
+    eprosima::fastdds::dds::Log::ClearConsumers();
+    eprosima::fastdds::dds::Log::RegisterConsumer(std::make_unique<SecurityLogOnce>());
+  });
 }
 
 const std::optional<SecurityFiles>& securityInUse() { return state().files; }
