@@ -23,6 +23,7 @@
 #include "escort/core/error.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/security.hpp"
 #include "escort/wire/take.hpp"
 
 using namespace std::chrono_literals;
@@ -160,6 +161,7 @@ struct PubOptions {
 };
 struct Options {
   std::optional<int> domain;
+  std::optional<std::string> security;
   ListOptions list;
   EchoOptions echo;
   HzOptions hz;
@@ -173,6 +175,7 @@ struct Subcommands {
 Subcommands addOptions(CLI::App& app, Options& o) {
   app.require_subcommand(1);
   app.add_option("--domain", o.domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
+  escort::app::addSecurityOption(app, o.security);  // as the monitor: reads every topic, writes none
   Subcommands sub{};
   sub.list = app.add_subcommand("list", "list the participants and topics seen on the domain");
   sub.list->add_option("--seconds", o.list.seconds, "how long to listen")->capture_default_str();
@@ -286,6 +289,7 @@ int main(int argc, char** argv) {
     // keep each mission's port files in /dev/shm.
     ::setenv("ESCORT_TRANSPORT", "udp", 0);
     const int d = escort::wire::resolveDomain(o.domain);
+    escort::wire::enableSecurity(o.security, "monitor");
     if (*sub.list) return runList(d, o.list);
     if (*sub.echo) return runEcho(d, o.echo);
     if (*sub.wait) return runWait(d, o.wait);

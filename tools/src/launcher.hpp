@@ -33,6 +33,7 @@ struct LaunchOptions {
   std::string sched;                                         ///< "batch", "other"; empty: batch in lockstep
   double wall_limit_s = 600;                                 ///< seconds the whole mission may take
   bool strict = false;                                       ///< exit 1 on any robot's death, goal or not
+  std::string security_dir;                                  ///< --security, passed on; empty: none
   bool quiet = false;
 };
 
