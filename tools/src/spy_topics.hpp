@@ -1,0 +1,52 @@
+#pragma once
+/// @file spy_topics.hpp
+/// @brief The mission's topics as escort-spy sees them: names, types, and a typed reader ("tap")
+/// that hands each sample on as JSON with its metadata and serialized size.
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "escort/wire/dds.hpp"
+#include "spy_echo.hpp"
+
+namespace escort::tools::spy {
+
+/// @brief One of escort's topics.
+struct TopicInfo {
+  std::string name;       ///< "escort/pose"
+  std::string short_name; ///< "pose"
+  std::string type_name;  ///< the registered type, "escort::msg::RobotPose"
+};
+
+/// @brief Every topic of the wire contract (idl/escort.idl), in DESIGN.md's order.
+const std::vector<TopicInfo>& missionTopics();
+
+/// @brief The full name of a topic given as "pose" or "escort/pose".
+/// @throws escort::UsageError (exit 2) listing the topics when there is no such topic.
+std::string resolveTopic(const std::string& given);
+
+/// @brief Called for each sample: its JSON (convert.hpp), metadata, serialized size in bytes.
+using SampleSink = std::function<void(const nlohmann::ordered_json&, const SampleMeta&, std::size_t bytes)>;
+
+/// @brief A reader on one topic (QoS profile named like the topic) that decodes what it takes.
+class Tap {
+ public:
+  virtual ~Tap() = default;
+  /// @brief Takes every sample the reader holds now, calling @p sink on each valid one.
+  /// @returns how many were taken (undecodable ones are dropped and counted in undecodable()).
+  virtual std::size_t drain(const SampleSink& sink) = 0;
+  /// @brief The DDS reader (for waits and statuses).
+  virtual eprosima::fastdds::dds::DataReader* reader() const = 0;
+  /// @brief Samples dropped because they did not decode.
+  virtual std::size_t undecodable() const = 0;
+};
+
+/// @brief A tap on @p topic (a full name from missionTopics()) of @p p.
+std::unique_ptr<Tap> makeTap(escort::wire::Participant& p, const std::string& topic,
+                             eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
+                             eprosima::fastdds::dds::StatusMask mask = eprosima::fastdds::dds::StatusMask::none());
+
+}  // namespace escort::tools::spy
