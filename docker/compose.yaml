@@ -63,7 +63,7 @@ services:
   spy:
     <<: *escort
     profiles: [tools]
-    command: ["escort-spy", "echo", "status"]
+    command: ["escort-spy", "echo", "status", "--json"]
 
 networks:
   escort:

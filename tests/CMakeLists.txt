@@ -15,6 +15,7 @@ add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(bench)
 add_subdirectory(chaos)
+add_subdirectory(spy)
 
 # Multi-host: the docker/ topology in network namespaces (needs root; skipped otherwise).
 add_test(NAME test_netns COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/multihost/test_netns.sh)

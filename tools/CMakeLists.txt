@@ -7,8 +7,17 @@ add_library(escort_tools_convert STATIC src/convert.cpp)
 target_include_directories(escort_tools_convert PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(escort_tools_convert PUBLIC escort::wire nlohmann_json::nlohmann_json)
 
-add_executable(escort-spy src/escort_spy.cpp)
-target_link_libraries(escort-spy PRIVATE escort_tools_convert escort::app)
+# escort-spy's --filter expressions: no DDS, unit-tested on their own (tests/unit/tools).
+add_library(escort_spy_filter STATIC src/spy_filter.cpp src/spy_map_render.cpp)
+target_include_directories(escort_spy_filter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(escort_spy_filter PUBLIC nlohmann_json::nlohmann_json PRIVATE escort_options)
+
+# escort-spy: one source per command family (spy_*.cpp); a new subcommand is a row in escort_spy.cpp.
+set(ESCORT_SPY_SOURCES
+  src/escort_spy.cpp src/spy_command.cpp src/spy_topics.cpp src/spy_echo.cpp src/spy_discovery.cpp
+  src/spy_list.cpp src/spy_rate.cpp src/spy_robots.cpp src/spy_map.cpp src/spy_term.cpp)
+add_executable(escort-spy ${ESCORT_SPY_SOURCES})
+target_link_libraries(escort-spy PRIVATE escort_tools_convert escort_spy_filter escort::app)
 
 add_executable(escort-sim src/escort_sim.cpp)
 target_link_libraries(escort-sim PRIVATE escort::app nlohmann_json::nlohmann_json)

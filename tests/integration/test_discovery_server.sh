@@ -13,7 +13,7 @@ start scout1 "$BIN/escort-scout" --id 1 --set mission.scouts=2
 start scout2 "$BIN/escort-scout" --id 2 --set mission.scouts=2
 wait_log "$WORK/world.log" "waiting for the team: convoy missing, 0 of 2 scouts" 20 || fail "the world did not start"
 for pid in "${PIDS[@]}"; do wait_for 20 has_participant "$pid" || fail "process $pid has no participant"; done
-"$BIN/escort-spy" list --seconds 3 >"$WORK/alone.json" || fail "escort-spy list failed"
+"$BIN/escort-spy" list --json --seconds 3 >"$WORK/alone.json" || fail "escort-spy list failed"
 grep -q '"escort-\(world\|convoy\|scout\)' "$WORK/alone.json" && fail "discovered without the server: $(cat "$WORK/alone.json")"
 grep -q "convoy ready\|[12] of 2 scouts" "$WORK/world.log" && fail "discovered without the server: $(tail -n 2 "$WORK/world.log")"
 start server fast-discovery-server -i 0 -l 127.0.0.1 -p "$port"

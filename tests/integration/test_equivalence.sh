@@ -7,7 +7,7 @@ for seed in 1 7 13; do
   "$BIN/escort-sim" -q --seed "$seed" --report "$WORK/sim$seed.json" >/dev/null || fail "escort-sim seed $seed"
   # A monitor on the first mission: a quiet launcher without kills reads no escort/status (it joins
   # no DDS domain), while the nine robots read the clock.
-  if ((seed == 1)); then start spy "$BIN/escort-spy" list --seconds 5; spy=${PIDS[-1]}; fi
+  if ((seed == 1)); then start spy "$BIN/escort-spy" list --json --seconds 5; spy=${PIDS[-1]}; fi
   "$BIN/escort-launch" -q --seed "$seed" --report "$WORK/dds$seed.json" --logs "$WORK/logs$seed" \
     --stats "$WORK/stats$seed.json" >"$WORK/launch$seed.log" 2>&1 ||
     { cat "$WORK/launch$seed.log"; fail "escort-launch seed $seed"; }
@@ -16,8 +16,8 @@ for seed in 1 7 13; do
   done
   if ((seed == 1)); then
     wait_pid "$spy" 30 || fail "escort-spy list failed"
-    grep -A2 '"escort/clock ' "$WORK/spy.log" | grep -q '"readers": 9' || fail "the monitor missed the mission: $(cat "$WORK/spy.log")"
-    grep -A2 '"escort/status ' "$WORK/spy.log" | grep -q '"readers": 0' || fail "a quiet launcher read escort/status: $(cat "$WORK/spy.log")"
+    grep -A3 '"topic": "escort/clock"' "$WORK/spy.log" | grep -q '"readers": 9' || fail "the monitor missed the mission: $(cat "$WORK/spy.log")"
+    grep -A3 '"topic": "escort/status"' "$WORK/spy.log" | grep -q '"readers": 0' || fail "a quiet launcher read escort/status: $(cat "$WORK/spy.log")"
   fi
   if ! diff "$WORK/sim$seed.json" "$WORK/dds$seed.json"; then fail "seed $seed: the reports differ"; fi
   echo "seed $seed: identical ($(grep -o '"trajectory_digest": "[0-9a-f]*"' "$WORK/dds$seed.json"))"

@@ -16,7 +16,7 @@ start scout2 "$BIN/escort-scout" --id 2 "${long[@]}"
 scout2=${PIDS[-1]}
 "$BIN/escort-spy" wait 300 --timeout 60 >/dev/null || fail "the mission did not reach tick 300"
 # The convoy's relay of a tick names the convoy first, then every scout of the roster.
-"$BIN/escort-spy" echo team -n 1 --timeout 10 >"$WORK/team.json" || fail "no sample on escort/team"
+"$BIN/escort-spy" echo team --json -n 1 --timeout 10 >"$WORK/team.json" || fail "no sample on escort/team"
 ids=$(grep -o '"robot_id":[0-9]*' "$WORK/team.json" | cut -d: -f2 | tr '\n' ' ')
 ticks=$(grep -o '"tick":[0-9]*' "$WORK/team.json" | sort -u | wc -l)
 [[ $ids == "0 1 2 " ]] && ((ticks == 1)) || fail "bad team sample: $(cat "$WORK/team.json")"

@@ -7,7 +7,7 @@ start convoy "$BIN/escort-convoy"
 start scout1 "$BIN/escort-scout" --id 1 --set mission.scouts=1
 "$BIN/escort-spy" wait 20 --timeout 60 >/dev/null || fail "no tick 20"
 # The plan reaches a monitor (the convoy writes it ~10 times a second while anyone listens).
-"$BIN/escort-spy" echo plan -n 3 --timeout 10 >"$WORK/plans.jsonl" || fail "no plan samples"
+"$BIN/escort-spy" echo plan --json -n 3 --timeout 10 >"$WORK/plans.jsonl" || fail "no plan samples"
 plan_ticks=$(grep -o '"tick":[0-9]*' "$WORK/plans.jsonl" | cut -d: -f2 | tr '\n' ' ')
 read -r p1 p2 p3 <<<"$plan_ticks"
 ((p1 < p2 && p2 < p3)) || fail "plan samples not fresh: ticks $plan_ticks"

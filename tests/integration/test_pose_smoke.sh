@@ -4,9 +4,9 @@
 source "$(dirname "$0")/lib.sh"
 
 # No pause before publishing: the publisher waits (bounded) for a matched reader, then for its acks.
-start echo "$BIN/escort-spy" echo pose --count 1 --timeout 20
+start echo "$BIN/escort-spy" echo pose --json --count 1 --timeout 20
 echo_pid=${PIDS[-1]}
-"$BIN/escort-spy" pub pose --id 7 --x 12.5 --y 40.25 --count 5 --interval 0.05 || fail "publisher failed"
+"$BIN/escort-ctl" pub pose --id 7 --x 12.5 --y 40.25 --count 5 --interval 0.05 || fail "publisher failed"
 rc=0; wait_pid "$echo_pid" 20 || rc=$?
 ((rc == 0)) || fail "the subscriber exited with $rc"
 line=$(head -n 1 "$WORK/echo.log")
@@ -15,12 +15,12 @@ echo "received: $line"
 
 # A subscriber on another domain sees nothing: it listens (its participant up) from before the
 # publisher starts until a subscriber on this domain has the sample and the publisher has gone.
-ESCORT_DOMAIN=$((ESCORT_DOMAIN + 1)) start other "$BIN/escort-spy" echo pose --count 1 --timeout 60
+ESCORT_DOMAIN=$((ESCORT_DOMAIN + 1)) start other "$BIN/escort-spy" echo pose --json --count 1 --timeout 60
 other_pid=${PIDS[-1]}
-start same "$BIN/escort-spy" echo pose --count 1 --timeout 20
+start same "$BIN/escort-spy" echo pose --json --count 1 --timeout 20
 same_pid=${PIDS[-1]}
 wait_for 20 has_participant "$other_pid" || fail "the subscriber on domain $((ESCORT_DOMAIN + 1)) did not start"
-"$BIN/escort-spy" pub pose --id 8 --count 10 --interval 0.1 >/dev/null || fail "publisher failed"
+"$BIN/escort-ctl" pub pose --id 8 --count 10 --interval 0.1 >/dev/null || fail "publisher failed"
 rc=0; wait_pid "$same_pid" 20 || rc=$?
 ((rc == 0)) || fail "the subscriber on domain $ESCORT_DOMAIN got nothing (rc $rc)"
 grep -q '"robot_id":8,' "$WORK/same.log" || fail "wrong sample: $(cat "$WORK/same.log")"

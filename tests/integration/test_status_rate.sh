@@ -9,11 +9,11 @@ rate() {  # rate WORLD-ARGS...: sets n, the samples of escort/status in one seco
   start convoy "$BIN/escort-convoy" "${long[@]}"
   start scout1 "$BIN/escort-scout" --id 1 "${long[@]}"
   "$BIN/escort-spy" wait 200 --timeout 60 >/dev/null || fail "the mission did not reach tick 200"
-  "$BIN/escort-spy" hz status --seconds 1 >"$WORK/hz.json" || fail "no escort/status rate"
+  "$BIN/escort-spy" hz status --seconds 1 --json >"$WORK/hz.json" || fail "no escort/status rate"
   for pid in "${PIDS[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
   for pid in "${PIDS[@]}"; do wait_pid "$pid" 20 >/dev/null || true; done
   PIDS=()
-  n=$(grep -o '"samples":[0-9]*' "$WORK/hz.json" | cut -d: -f2)
+  n=$(tail -n 1 "$WORK/hz.json" | grep -o '"samples":[0-9]*' | cut -d: -f2)
 }
 rate
 echo "default: $n status samples in 1 s"

@@ -31,3 +31,7 @@ target_compile_definitions(test_wire PRIVATE ESCORT_QOS_FILE_FOR_TESTS="${ESCORT
 escort_add_unit_test(test_validate wire/test_validate.cpp)
 target_link_libraries(test_validate PRIVATE escort::wire)
 target_include_directories(test_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/chaos)
+
+# escort-spy's pieces that need no participant: the --filter expressions, the map's rendering.
+escort_add_unit_test(test_tools tools/test_spy_filter.cpp)
+target_link_libraries(test_tools PRIVATE escort_spy_filter)

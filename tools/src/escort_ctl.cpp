@@ -1,7 +1,9 @@
 // escort-ctl: operator commands to a running mission. `escort-ctl set weights.distance_transform=2`
 // publishes new planner weights on escort/params (transient local: a convoy that starts later gets
-// them too); `escort-ctl get` prints the weights in force.
+// them too); `escort-ctl get` prints the weights in force; `escort-ctl pub pose` writes robot poses
+// (tests, manual pokes: the only tool that writes a mission topic besides the mission's own).
 #include <chrono>
+#include <thread>
 #include <cstdio>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <nlohmann/json.hpp>
@@ -15,6 +17,41 @@
 #include "escort/wire/take.hpp"
 
 namespace {
+
+struct PubOptions {
+  int id = 1, count = 1;
+  double x = 0, y = 0, interval = 0.1;
+};
+
+int runPub(int domain, const PubOptions& o) {
+  escort::wire::Participant p(domain, "escort-ctl");
+  auto* writer = p.writer(p.topic<escort::msg::RobotPosePubSubType>(escort::wire::topic::kPose));
+  escort::wire::waitMatched(writer, 1, 5.0);  // bounded: so that the first sample is not lost to discovery
+  for (int i = 0; i < o.count && !escort::wire::stopRequested(); ++i) {
+    escort::msg::RobotPose pose;
+    pose.robot_id(o.id);
+    pose.role(o.id == 0 ? escort::msg::CONVOY : escort::msg::SCOUT);
+    pose.tick(static_cast<unsigned long long>(i));
+    pose.x(o.x);
+    pose.y(o.y);
+    pose.behaviour(escort::msg::NONE);
+    if (!writer->write(&pose)) throw escort::Error("DDS: write on escort/pose failed");
+    std::this_thread::sleep_for(std::chrono::duration<double>(o.interval));
+  }
+  // Reliable delivery must finish before the participant goes: a reader that misses a sample is a failure.
+  escort::wire::check(writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0)),
+                      "waiting for the readers of escort/pose to acknowledge every sample");
+  return 0;
+}
+
+void addPubOptions(CLI::App& pub, std::string& topic, PubOptions& o) {
+  pub.add_option("topic", topic, "pose")->required()->check(CLI::IsMember({"pose", "escort/pose"}));
+  pub.add_option("--id", o.id, "robot id (0 convoy, 1.. scouts)")->capture_default_str();
+  pub.add_option("--x", o.x, "x, cells");
+  pub.add_option("--y", o.y, "y, cells");
+  pub.add_option("-n,--count", o.count, "samples to send")->capture_default_str();
+  pub.add_option("--interval", o.interval, "seconds between samples")->capture_default_str();
+}
 
 // The newest params sample on the domain, waiting up to `secs` for a transient-local one.
 std::optional<escort::msg::Params> current(eprosima::fastdds::dds::DataReader* r, double secs) {
@@ -45,11 +82,16 @@ int main(int argc, char** argv) {
         ->required();
     escort::app::addConfigOptions(*set, cfg);
     auto* get = app.add_subcommand("get", "print the planner weights in force (JSON)");
+    auto* pub = app.add_subcommand("pub", "publish robot poses on escort/pose (tests, manual pokes)");
+    std::string pub_topic;
+    PubOptions pub_options;
+    addPubOptions(*pub, pub_topic, pub_options);
     double wait_s = 1.5;
     app.add_option("--wait", wait_s, "seconds to wait for the weights in force")->capture_default_str();
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
 
     escort::wire::installStopSignals();
+    if (*pub) return runPub(escort::wire::resolveDomain(domain), pub_options);
     escort::wire::Participant p(escort::wire::resolveDomain(domain), "escort-ctl");
     auto* topic = p.topic<escort::msg::ParamsPubSubType>(escort::wire::topic::kParams);
     auto* reader = p.reader(topic);

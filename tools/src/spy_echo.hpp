@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "spy_command.hpp"
+
 namespace escort::tools::spy {
 
 class Filter;  // spy_filter.hpp
@@ -21,6 +23,7 @@ struct SampleMeta {
   std::int64_t source_timestamp_ns = 0;  ///< writer's source timestamp, ns since the epoch
   std::string writer_guid;               ///< e.g. "01.0f.3c.5a.10.27.00.00.01.00.00.00|0.0.1.3"
   std::uint64_t sequence_number = 0;     ///< the writer's RTPS sequence number of the sample
+  std::int64_t reception_timestamp_ns = 0;  ///< when this process received it (0: unknown)
 };
 
 /// @brief @p guid as "prefix|entity" in hex, e.g. "01.0f.3c.5a.10.27.00.00.01.00.00.00|0.0.1.3".
@@ -67,5 +70,8 @@ class EchoPrinter {
   EchoPrintOptions options_;
   std::unique_ptr<Filter> filter_;
 };
+
+/// @brief `echo TOPIC [--count N] [--timeout S] [--from FILE] [--json] [--field F] [--filter E] [--info]`.
+Run setupEcho(CLI::App& cmd);
 
 }  // namespace escort::tools::spy

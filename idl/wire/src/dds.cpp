@@ -2,6 +2,7 @@
 
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <netinet/in.h>
+#include <pwd.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -16,6 +17,9 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <iterator>
 #include <mutex>
 #include <set>
@@ -24,6 +28,7 @@
 
 #include "escort/core/data_dir.hpp"
 #include "escort/core/error.hpp"
+#include "escort/wire/participant_extras.hpp"
 
 namespace escort::wire {
 
@@ -124,6 +129,57 @@ bool portUnused(unsigned port) {
 }
 }  // namespace
 
+namespace {
+std::mutex g_override_mutex;
+std::optional<DomainParticipantQos> g_participant_override;
+
+void setProperty(DomainParticipantQos& qos, const std::string& name, const std::string& value) {
+  auto& props = qos.properties().properties();
+  for (auto& p : props)
+    if (p.name() == name) {
+      p.value(value);
+      p.propagate(true);
+      return;
+    }
+  props.emplace_back(name, value, true);
+}
+
+// The participant QoS: escort's profile, or the --profile override; plus the physical data that
+// lets a monitor tell host, user and pid of every participant.
+void applyParticipantExtras(DomainParticipantQos& qos) {
+  {
+    std::lock_guard lock(g_override_mutex);
+    if (g_participant_override) qos = *g_participant_override;
+  }
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  const passwd* pw = ::getpwuid(::getuid());
+  setProperty(qos, kPropertyHost, host);
+  setProperty(qos, kPropertyUser, pw ? pw->pw_name : std::to_string(::getuid()));
+  setProperty(qos, kPropertyProcess, std::to_string(::getpid()));
+}
+}  // namespace
+
+void useParticipantProfileFile(const std::string& file) {
+  loadProfiles();
+  std::ifstream in(file);
+  if (!in) throw ConfigError("Fast DDS profile file " + file + " cannot be read");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::smatch m;
+  const std::string xml = text.str();
+  if (!std::regex_search(xml, m, std::regex("<participant[^>]*profile_name=\"([^\"]+)\"")))
+    throw ConfigError("Fast DDS profile file " + file + " has no <participant profile_name=...>");
+  auto* factory = DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
+    throw ConfigError("Fast DDS profile file " + file + " does not load (see Fast DDS's error above)");
+  DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(m[1].str(), qos) != ReturnCode_t::RETCODE_OK)
+    throw ConfigError("Fast DDS profile file " + file + ": participant profile '" + m[1].str() + "' unusable");
+  std::lock_guard lock(g_override_mutex);
+  g_participant_override = qos;
+}
+
 int pickParticipantId(int domain, const eprosima::fastrtps::rtps::PortParameters& port, int seed) {
   // Fast DDS 2.9 gives a new participant the lowest free id, and so a process started after a
   // SIGKILL gets the dead one's ports. The peers still push into the dead process's shared-memory
@@ -192,6 +248,7 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
   const std::string profile = (transport == "udp" || lossy) ? "escort_participant_udp" : "escort_participant";
   DomainParticipantQos qos;
   check(factory->get_participant_qos_from_profile(profile, qos), "reading participant profile " + profile);
+  applyParticipantExtras(qos);
   qos.name(name);
   if (qos.wire_protocol().participant_id < 0)  // unless the profile names one
     qos.wire_protocol().participant_id =
