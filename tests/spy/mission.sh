@@ -1,7 +1,7 @@
 # Shared by the spy tests: a long mission (world, convoy, N scouts) that the spy watches.
 # mission SCOUTS [WORLD-ARGS...]: starts it; sets WORLD, CONVOY and SCOUT[i] to the PIDs.
 source "$(dirname "${BASH_SOURCE[0]}")/../integration/lib.sh"
-LONG=(--set map.height=8000 --set mission.max_ticks=200000)
+LONG=(--set map.height=8000 --set convoy.v_convoy=0.05 --set mission.max_ticks=200000)
 declare -A SCOUT
 mission() {
   local n=$1; shift

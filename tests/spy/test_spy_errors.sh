@@ -14,7 +14,7 @@ expect 2 "topics: clock terrain intruders pose report team plan params status" "
 expect 2 "unknown topic 'nothing'" "$BIN/escort-spy" hz pose nothing
 expect 2 "name one or more topics, or --all" "$BIN/escort-spy" bw
 expect 2 "position 9" "$BIN/escort-spy" echo pose --filter 'robot_id = 3'
-expect 2 "pub" "$BIN/escort-spy" pub pose --id 1
+expect 2 "escort-ctl pub" "$BIN/escort-spy" pub pose --id 1
 expect 2 "profile" "$BIN/escort-spy" --profile /nonexistent.xml list
 printf '<dds><profiles/></dds>\n' >"$WORK/empty.xml"
 expect 2 "no <participant" "$BIN/escort-spy" --profile "$WORK/empty.xml" list --seconds 0.1

@@ -8,7 +8,7 @@ mission 2
 "$BIN/escort-spy" wait 20 --timeout 60 >/dev/null || fail "the mission did not reach tick 20"
 session="escort-spy-test-$$"
 extra_cleanup() { tmux kill-session -t "$session" 2>/dev/null; }
-tmux new-session -d -s "$session" -x 120 -y 40 "ESCORT_DOMAIN=$ESCORT_DOMAIN '$BIN/escort-spy' map --follow 0 --scale 1; sleep 30"
+tmux new-session -d -s "$session" -x 120 -y 40 "ESCORT_DOMAIN=$ESCORT_DOMAIN '$BIN/escort-spy' map --follow 0 --scale 2; sleep 30"
 has_robots() {
   tmux capture-pane -p -t "$session" >"$WORK/screen.txt"
   head -n -1 "$WORK/screen.txt" >"$WORK/map.txt"  # the map, without the status line

@@ -10,6 +10,7 @@
 //   escort-spy wait TICK                     wait until the mission reaches a tick (escort/status)
 #include <chrono>
 #include <cstdio>
+#include <string>
 #include <thread>
 
 #include "escort/app/cli.hpp"
@@ -96,11 +97,14 @@ int main(int argc, char** argv) {
       auto* sub = app.add_subcommand(c.name, c.help);
       runs.emplace_back(sub, c.setup(*sub));
     }
+    for (int i = 1; i < argc; ++i)  // the old subcommand: say where it went
+      if (std::string(argv[i]) == "pub")
+        throw escort::UsageError("`escort-spy pub` is `escort-ctl pub` now: the spy never writes to a mission topic");
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
     escort::wire::installStopSignals();
     g.domain = escort::wire::resolveDomain(domain);
     for (auto& [sub, run] : runs)
       if (*sub) return run(g);
-    return escort::app::kExitBadInput;
+    return static_cast<int>(escort::app::kExitBadInput);
   });
 }

@@ -123,7 +123,7 @@ int runRate(const RateOptions& o, const Globals& g) {
   std::map<std::string, std::unique_ptr<TopicRate>> rates;
   for (const auto& n : names) rates.emplace(n, std::make_unique<TopicRate>(*p, n));
   const auto start = Clock::now();
-  auto next = start + std::chrono::duration<double>(o.interval);
+  auto next = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval));
   while (!escort::wire::stopRequested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (o.all)  // topics as they appear: every escort topic some writer offers
@@ -133,7 +133,7 @@ int runRate(const RateOptions& o, const Globals& g) {
             rates.emplace(t.name, std::make_unique<TopicRate>(*p, t.name));
     for (auto& [n, r] : rates) r->drain();
     if (Clock::now() < next) continue;
-    next += std::chrono::duration<double>(o.interval);
+    next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval));
     std::vector<Json> rows;
     for (auto& [n, r] : rates) rows.push_back(r->stats(o.window));
     if (o.json)

@@ -282,7 +282,7 @@ int runRobots(const RobotsOptions& o, const Globals& g) {
   auto* status = p->reader(p->topic<msg::StatusPubSubType>(t::kStatus));
   const auto ignore = [](const fdds::SampleInfo&) {};
   const auto start = Clock::now();
-  auto next = start;
+  auto next = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval));
   while (!escort::wire::stopRequested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     escort::wire::takeEach<msg::RobotPose>(pose, [&](const auto& s, const auto& i) { m.onPose(s, i); }, ignore);
@@ -290,7 +290,7 @@ int runRobots(const RobotsOptions& o, const Globals& g) {
     escort::wire::takeEach<msg::TeamPoses>(team, [&](const auto& s, const auto&) { m.onTeam(s); }, ignore);
     escort::wire::takeEach<msg::Status>(status, [&](const auto& s, const auto&) { m.onStatus(s); }, ignore);
     if (Clock::now() < next) continue;
-    next += std::chrono::duration<double>(o.interval);
+    next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval));
     fdds::SampleLostStatus lost;
     escort::wire::okOrWarn(report->get_sample_lost_status(lost), "reading the sample-lost status of escort/report");
     const Json j = m.snapshot(o.stale, static_cast<std::uint64_t>(lost.total_count));
