@@ -14,3 +14,4 @@ target_link_libraries(escort-bench-mission PRIVATE escort::core nlohmann_json::n
 add_executable(escort-bench-dds bench_dds.cpp)
 target_link_libraries(escort-bench-dds PRIVATE escort::app nlohmann_json::nlohmann_json)
 add_dependencies(escort-bench-dds escort-launch)
+add_dependencies(escort-bench-dds escort-spy)  # --spy

@@ -3,6 +3,7 @@
 // percentiles; resident memory per scout process; and whether 32 scouts complete a mission on this
 // machine. The last line of output is one JSON object.
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,7 +28,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int run(const std::vector<std::string>& argv, const fs::path& log) {
+// Starts @p argv with its output in @p log; its pid, or -1.
+pid_t spawn(const std::vector<std::string>& argv, const fs::path& log) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -35,8 +38,14 @@ int run(const std::vector<std::string>& argv, const fs::path& log) {
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = -1;
-  if (posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ) != 0) return -1;
+  const int rc = posix_spawn(&pid, args[0], &fa, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
+  return rc == 0 ? pid : -1;
+}
+
+int run(const std::vector<std::string>& argv, const fs::path& log) {
+  const pid_t pid = spawn(argv, log);
+  if (pid < 0) return -1;
   int status = 0;
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -56,6 +65,7 @@ double median(std::vector<double> v) {
 struct Options {
   int domain = 90, runs = 3;
   bool big = true;  ///< also the 32-scout mission
+  std::string spy;  ///< --spy CMD: each DDS run again with `escort-spy CMD` attached
 };
 
 // The command line; an exit code when the program should stop (--help, a bad argument).
@@ -66,12 +76,15 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
       o.domain = std::stoi(argv[++i]);
     else if (a == "--runs" && i + 1 < argc)
       o.runs = std::max(1, std::stoi(argv[++i]));
+    else if (a == "--spy" && i + 1 < argc)
+      o.spy = argv[++i];
     else if (a == "--no-32")
       o.big = false;
     else if (a == "--help" || a == "-h") {
-      std::cout << "escort-bench-dds [--domain D] [--runs N] [--no-32]: DDS lockstep vs one process on the default\n"
-                   "mission (N DDS runs, default 3, each between two one-process runs; the ratio of the medians),\n"
-                   "tick round trip, scout memory, 32 scouts; the last line is a JSON object.\n";
+      std::cout << "escort-bench-dds [--domain D] [--runs N] [--no-32] [--spy CMD]: DDS lockstep vs one process on the\n"
+                   "default mission (N DDS runs, default 3, each between two one-process runs; the ratio of the\n"
+                   "medians), tick round trip, scout memory, 32 scouts; with --spy 'robots --json' each DDS run is\n"
+                   "followed by one with `escort-spy CMD` watching it (spy_over_plain_ratio). The last line is JSON.\n";
       return 0;
     } else {
       std::cerr << "escort-bench-dds: unknown argument " << a << "\n";
@@ -83,7 +96,7 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
 
 // What the interleaved runs measured.
 struct Samples {
-  std::vector<double> sim_runs, dds_runs, dds_walls, rtt50, rtt99, rtt_mean, slow_share;
+  std::vector<double> sim_runs, dds_runs, dds_walls, rtt50, rtt99, rtt_mean, slow_share, spy_runs;
   nlohmann::json sim_report;
   int rc = 0;
   bool identical = true;
@@ -131,6 +144,30 @@ void runDds(const fs::path& bin, const fs::path& work, int domain, int r, int ru
   fs::remove(work / "dds.json");
 }
 
+// The same DDS mission with `escort-spy CMD` attached from before the launch to the end: its
+// mission_s goes to s.spy_runs.
+void runWithSpy(const fs::path& bin, const fs::path& work, int domain, const std::string& cmd, Samples& s) {
+  std::fprintf(stderr, "escort-bench-dds: the DDS mission with escort-spy %s attached ...\n", cmd.c_str());
+  std::vector<std::string> spy_argv{(bin / "escort-spy").string(), "--domain", std::to_string(domain)};
+  std::istringstream words(cmd);
+  for (std::string w; words >> w;) spy_argv.push_back(w);
+  const pid_t spy = spawn(spy_argv, work / "spy.log");
+  const int rc = run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain), "--report",
+                      (work / "dds-spy.json").string(), "--stats", (work / "stats-spy.json").string()},
+                     work / "launch-spy.log");
+  if (spy > 0) {
+    kill(spy, SIGTERM);
+    int status = 0;
+    waitpid(spy, &status, 0);
+  }
+  if (rc != 0) s.rc = rc;
+  const auto stats = readJson(work / "stats-spy.json");
+  if (stats.is_object()) s.spy_runs.push_back(stats["mission_s"].get<double>());
+  s.identical = s.identical && readJson(work / "dds-spy.json") == s.sim_report;
+  fs::remove(work / "stats-spy.json");
+  fs::remove(work / "dds-spy.json");
+}
+
 struct Big {
   bool completed = false;
   double wall_s = 0;
@@ -167,6 +204,11 @@ nlohmann::ordered_json summary(const Samples& s, const Big& b) {
   j["tick_rtt_mean_us"] = median(s.rtt_mean);
   j["slow_ticks_time_share"] = median(s.slow_share);  // ticks over 1 ms: their share of the mission
   j["scout_rss_mb"] = s.scout_rss;
+  if (!s.spy_runs.empty()) {
+    j["spy_mission_s"] = median(s.spy_runs);
+    j["spy_runs_s"] = s.spy_runs;
+    j["spy_over_plain_ratio"] = mission_s > 0 ? median(s.spy_runs) / mission_s : 0.0;
+  }
   j["scouts32_completed"] = b.completed;
   j["scouts32_wall_s"] = b.wall_s;
   return j;
@@ -186,7 +228,10 @@ int main(int argc, char** argv) {
   // medians.
   Samples s;
   runSim(s);
-  for (int r = 0; r < o.runs; ++r) runDds(bin, work, o.domain, r, o.runs, s);
+  for (int r = 0; r < o.runs; ++r) {
+    runDds(bin, work, o.domain, r, o.runs, s);
+    if (!o.spy.empty()) runWithSpy(bin, work, o.domain, o.spy, s);
+  }
   const Big b = o.big ? run32(bin, work, o.domain + 1) : Big{};
 
   const auto j = summary(s, b);

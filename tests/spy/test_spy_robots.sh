@@ -19,11 +19,16 @@ sleep 2
 all_alive || fail "not every robot ALIVE with lag 0 two seconds later: $(tail -n 1 "$WORK/robots.log")"
 echo "all ALIVE, lag 0: $(tail -n 1 "$WORK/robots.log" | head -c 300)"
 
-t0=$(date +%s.%N)
+now() { date +%s%N; }
+t0=$(now)
 kill -KILL "${SCOUT[1]}"
-wait_for 2 state_is 1 "DEAD lease expired" ||
-  fail "scout 1 not DEAD (lease expired) within 2 s of SIGKILL: $(row 1 state) $(row 1 cause)"
-echo "SIGKILL: DEAD (lease expired) after $(echo "$(date +%s.%N) - $t0" | bc) s"
+until state_is 1 "DEAD lease expired"; do
+  (($(now) - t0 < 4000000000)) || fail "scout 1 not DEAD (lease expired) after SIGKILL: $(row 1 state) $(row 1 cause)"
+  sleep 0.05
+done
+ms=$((($(now) - t0) / 1000000))
+echo "SIGKILL: DEAD (lease expired) after $ms ms"
+((ms <= 2000)) || fail "scout 1 DEAD (lease expired) only $ms ms after SIGKILL (limit 2000)"
 
 kill -TERM "${SCOUT[2]}"
 wait_for 5 state_is 2 "DEAD clean exit" || fail "scout 2 not DEAD (clean exit) after SIGTERM: $(row 2 state) $(row 2 cause)"
