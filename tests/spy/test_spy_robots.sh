@@ -7,12 +7,11 @@ mission 3
 "$BIN/escort-spy" wait 50 --timeout 60 >/dev/null || fail "the mission did not reach tick 50"
 start robots "$BIN/escort-spy" robots --json --interval 0.1
 spy=${PIDS[-1]}
-row() {  # row ID FIELD: FIELD of robot ID in the latest line
-  tail -n 1 "$WORK/robots.log" | python3 -c 'import json,sys
-d = json.loads(sys.stdin.read())
-print(next((str(r[sys.argv[2]]) for r in d["robots"] if r["id"] == int(sys.argv[1])), "none"))' "$1" "$2" 2>/dev/null
+row() {  # row ID FIELD: FIELD of robot ID in the latest complete line (grep: no interpreter start-up per poll)
+  tail -n 2 "$WORK/robots.log" | grep '}]}$' | tail -n 1 | grep -o "{\"id\":$1,[^}]*}" |
+    sed -n "s/.*\"$2\":\"\{0,1\}\([^\",}]*\).*/\1/p"
 }
-state_is() { [[ "$(row "$1" state) $(row "$1" cause)" == "$2" ]]; }
+state_is() { local o; o=$(tail -n 2 "$WORK/robots.log" | grep '}]}$' | tail -n 1 | grep -o "{\"id\":$1,[^}]*}"); [[ $o == *"\"state\":\"${2%% *}\",\"cause\":\"${2#* }\""* ]]; }
 all_alive() { for id in 0 1 2 3; do [[ $(row $id state) == ALIVE && $(row $id lag_ticks) == 0 ]] || return 1; done; }
 wait_for 10 all_alive || fail "not every robot ALIVE with lag 0: $(tail -n 1 "$WORK/robots.log")"
 sleep 2
