@@ -73,8 +73,8 @@ struct Robot {
   std::string prefix;  // its participant's GUID prefix
   std::string host;
   long pid = -1;
-  bool have_seq = false;
-  std::uint64_t seq = 0, lost = 0;
+  bool have_seq = false, have_pose_seq = false;
+  std::uint64_t seq = 0, pose_seq = 0, lost = 0;  // Report.seq, the pose writer's RTPS sequence number
   RobotHealth health;
 };
 
@@ -88,6 +88,7 @@ class RobotsMonitor : public fdds::DomainParticipantListener {
   void onPose(const msg::RobotPose& p, const fdds::SampleInfo& info);
   void onReport(const msg::Report& r, const fdds::SampleInfo& info);
   void onTeam(const msg::TeamPoses& t);
+  void onClock(const msg::Clock& c);
   void onStatus(const msg::Status& s);
   Json snapshot(double stale_s, std::uint64_t lost_total);
 
@@ -119,7 +120,7 @@ void RobotsMonitor::bindWriter(Robot& r, const rtps::GUID_t& writer) {
   if (r.prefix != prefix) {  // a new process for this robot (a restart): its health starts anew
     r.prefix = prefix;
     r.health = {};
-    r.have_seq = false;
+    r.have_seq = r.have_pose_seq = false;
   }
   if (auto it = peers_.find(prefix); it != peers_.end()) {
     r.host = it->second.host;
@@ -174,6 +175,10 @@ void RobotsMonitor::onPose(const msg::RobotPose& p, const fdds::SampleInfo& info
   instances_[info.instance_handle] = p.robot_id();
   bindWriter(r, info.sample_identity.writer_guid());
   r.health.deadline_missed = false;
+  const auto sn = static_cast<std::uint64_t>(info.sample_identity.sequence_number().to64long());
+  if (r.have_pose_seq && sn > r.pose_seq + 1) r.lost += sn - r.pose_seq - 1;  // poses the spy never got
+  r.pose_seq = sn;
+  r.have_pose_seq = true;
   r.role = p.role() == msg::CONVOY ? "convoy" : "scout";
   r.behaviour = toJson(p)["behaviour"];
   r.x = p.x();
@@ -206,6 +211,23 @@ void RobotsMonitor::onTeam(const msg::TeamPoses& t) {
   r.x = c.x();
   r.y = c.y();
   if (!r.acted || t.tick() > r.tick) r.tick = t.tick(), r.acted = true;
+}
+
+// Clock k carries the pose at tick k-1 of every robot that acted then: the world's own account.
+void RobotsMonitor::onClock(const msg::Clock& c) {
+  std::lock_guard lock(mutex_);
+  world_tick_ = std::max<std::uint64_t>(world_tick_, c.tick());
+  const auto now = Clock::now();
+  for (const auto& p : c.poses()) {
+    if (p.tick() == msg::HELLO_TICK) continue;  // a joining robot's hello: it has not acted yet
+    auto& r = robot(p.robot_id());
+    r.seen = now;
+    r.role = p.role() == msg::CONVOY ? "convoy" : "scout";
+    r.behaviour = toJson(p)["behaviour"];
+    r.x = p.x();
+    r.y = p.y();
+    if (!r.acted || p.tick() > r.tick) r.tick = p.tick(), r.acted = true;
+  }
 }
 
 void RobotsMonitor::onStatus(const msg::Status& s) {
@@ -246,13 +268,13 @@ Json RobotsMonitor::snapshot(double stale_s, std::uint64_t lost_total) {
 
 struct RobotsOptions {
   double interval = 0.5, seconds = 0, stale = 1.0;
-  bool json = false;
+  bool json = false, reports = false;
 };
 
 std::string table(const Json& j) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "world tick %llu (%s)   samples lost (SampleLostStatus): %llu\n",
+  std::snprintf(line, sizeof line, "world tick %llu (%s)   report samples lost (SampleLostStatus, --reports): %llu\n",
                 j["world_tick"].get<unsigned long long>(), j["phase"].get<std::string>().c_str(),
                 j["samples_lost_total"].get<unsigned long long>());
   out += line;
@@ -277,22 +299,28 @@ int runRobots(const RobotsOptions& o, const Globals& g) {
   namespace t = escort::wire::topic;
   auto* pose = p->reader(p->topic<msg::RobotPosePubSubType>(t::kPose), &m,
                          fdds::StatusMask::liveliness_changed() << fdds::StatusMask::requested_deadline_missed());
-  auto* report = p->reader(p->topic<msg::ReportPubSubType>(t::kReport));
-  auto* team = p->reader(p->topic<msg::TeamPosesPubSubType>(t::kTeam));
   auto* status = p->reader(p->topic<msg::StatusPubSubType>(t::kStatus));
+  auto* clock = p->reader(p->topic<msg::ClockPubSubType>(t::kClock));
+  // Reports and team poses come a robot a tick (8 000 a second in a lockstep mission): only on demand.
+  fdds::DataReader* report = o.reports ? p->reader(p->topic<msg::ReportPubSubType>(t::kReport)) : nullptr;
+  fdds::DataReader* team = o.reports ? p->reader(p->topic<msg::TeamPosesPubSubType>(t::kTeam)) : nullptr;
   const auto ignore = [](const fdds::SampleInfo&) {};
   const auto start = Clock::now();
   auto next = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval));
   while (!escort::wire::stopRequested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     escort::wire::takeEach<msg::RobotPose>(pose, [&](const auto& s, const auto& i) { m.onPose(s, i); }, ignore);
-    escort::wire::takeEach<msg::Report>(report, [&](const auto& s, const auto& i) { m.onReport(s, i); }, ignore);
-    escort::wire::takeEach<msg::TeamPoses>(team, [&](const auto& s, const auto&) { m.onTeam(s); }, ignore);
+    escort::wire::takeEach<msg::Clock>(clock, [&](const auto& s, const auto&) { m.onClock(s); }, ignore);
+    if (report) {
+      escort::wire::takeEach<msg::Report>(report, [&](const auto& s, const auto& i) { m.onReport(s, i); }, ignore);
+      escort::wire::takeEach<msg::TeamPoses>(team, [&](const auto& s, const auto&) { m.onTeam(s); }, ignore);
+    }
     escort::wire::takeEach<msg::Status>(status, [&](const auto& s, const auto&) { m.onStatus(s); }, ignore);
     if (Clock::now() < next) continue;
     next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval));
     fdds::SampleLostStatus lost;
-    escort::wire::okOrWarn(report->get_sample_lost_status(lost), "reading the sample-lost status of escort/report");
+    if (report)
+      escort::wire::okOrWarn(report->get_sample_lost_status(lost), "reading the sample-lost status of escort/report");
     const Json j = m.snapshot(o.stale, static_cast<std::uint64_t>(lost.total_count));
     if (o.json)
       std::cout << j.dump() << "\n" << std::flush;
@@ -312,6 +340,8 @@ Run setupRobots(CLI::App& cmd) {
   cmd.add_option("--seconds", o->seconds, "stop after this many seconds (0: at Ctrl-C)")->capture_default_str();
   cmd.add_option("--stale", o->stale, "seconds of silence after which a robot is STALE")->capture_default_str();
   cmd.add_flag("--json", o->json, "one JSON object per refresh instead of the table");
+  cmd.add_flag("--reports", o->reports,
+               "also read every report and team sample (Report.seq gaps, SampleLostStatus); costs the mission more");
   return [o](const Globals& g) { return runRobots(*o, g); };
 }
 
