@@ -157,7 +157,7 @@ int runEcho(const EchoCommandOptions& o, const Globals& g) {
   EchoPrinter printer(o.print);  // a bad --filter: exit 2 before joining the domain
   if (!o.from.empty()) throw UsageError("--from: this escort-spy was built without recordings (spy_record)");  // rec: replace with `return echoFromFile(o);`
   auto p = joinDomain(g);
-  auto tap = makeTap(*p, topic);
+  auto tap = makeTap(*p, topic, 400);  // the clock comes faster than a terminal prints
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout);
   std::size_t printed = 0;
   auto done = [&] { return o.count > 0 && printed >= o.count; };

@@ -29,11 +29,14 @@ struct RateOptions {
   double window = 5.0, seconds = 0, interval = 1.0;
 };
 
+// Room for 400 samples between two polls (20 ms): 20 000 a second.
+constexpr int kMinDepth = 400;
+
 // One topic's arrivals, stamped with Fast DDS's reception time (the main loop polls every 20 ms).
 class TopicRate {
  public:
   TopicRate(escort::wire::Participant& p, const std::string& topic)
-      : topic_(topic), since_(Clock::now()), tap_(makeTap(p, topic)) {}
+      : topic_(topic), since_(Clock::now()), tap_(makeTap(p, topic, kMinDepth)) {}
   void drain() {
     tap_->drain([this](const Json&, const SampleMeta& m, std::size_t bytes) {
       const auto now = Clock::now();

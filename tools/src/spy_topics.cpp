@@ -1,5 +1,7 @@
 #include "spy_topics.hpp"
 
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
 #include "convert.hpp"
 #include "escort/core/error.hpp"
 #include "escort/msg/escortPubSubTypes.h"
@@ -14,9 +16,8 @@ namespace {
 template <class PubSubType, class T>
 class TypedTap : public Tap {
  public:
-  TypedTap(escort::wire::Participant& p, const std::string& topic, fdds::DataReaderListener* listener,
-           fdds::StatusMask mask)
-      : topic_(topic), reader_(p.reader(p.topic<PubSubType>(topic), listener, mask)) {}
+  TypedTap(escort::wire::Participant& p, const std::string& topic, int min_depth)
+      : topic_(topic), reader_(create(p, topic, min_depth)) {}
 
   std::size_t drain(const SampleSink& sink) override {
     std::size_t n = 0;
@@ -34,6 +35,26 @@ class TypedTap : public Tap {
     return n;
   }
   fdds::DataReader* reader() const override { return reader_; }
+
+  static fdds::DataReader* create(escort::wire::Participant& p, const std::string& topic, int min_depth) {
+    auto* t = p.topic<PubSubType>(topic);
+    if (min_depth <= 0) return p.reader(t);
+    // Its own subscriber, deleted with the participant's other entities (delete_contained_entities).
+    auto* sub = p.get()->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (!sub) throw Error("DDS: cannot create a subscriber for " + topic);
+    fdds::DataReaderQos q;
+    escort::wire::check(sub->get_datareader_qos_from_profile(topic, q), "reading the reader profile " + topic);
+    if (q.history().kind == fdds::KEEP_LAST_HISTORY_QOS && q.history().depth < min_depth) {
+      q.history().depth = min_depth;
+      auto& rl = q.resource_limits();
+      if (rl.max_samples_per_instance > 0 && rl.max_samples_per_instance < min_depth)
+        rl.max_samples_per_instance = min_depth;
+      if (rl.max_samples > 0 && rl.max_samples < min_depth) rl.max_samples = min_depth;
+    }
+    auto* r = sub->create_datareader(t, q);
+    if (!r) throw Error("DDS: cannot create a reader on " + topic);
+    return r;
+  }
   std::size_t undecodable() const override { return undecodable_; }
 
  private:
@@ -45,13 +66,11 @@ class TypedTap : public Tap {
   std::size_t undecodable_ = 0;
 };
 
-using Factory = std::unique_ptr<Tap> (*)(escort::wire::Participant&, const std::string&, fdds::DataReaderListener*,
-                                         fdds::StatusMask);
+using Factory = std::unique_ptr<Tap> (*)(escort::wire::Participant&, const std::string&, int);
 
 template <class PubSubType, class T>
-std::unique_ptr<Tap> make(escort::wire::Participant& p, const std::string& topic, fdds::DataReaderListener* l,
-                          fdds::StatusMask m) {
-  return std::make_unique<TypedTap<PubSubType, T>>(p, topic, l, m);
+std::unique_ptr<Tap> make(escort::wire::Participant& p, const std::string& topic, int min_depth) {
+  return std::make_unique<TypedTap<PubSubType, T>>(p, topic, min_depth);
 }
 
 struct Row {
@@ -99,10 +118,9 @@ std::string resolveTopic(const std::string& given) {
   throw UsageError("unknown topic '" + given + "'; topics:" + all + " (the escort/ prefix is optional)");
 }
 
-std::unique_ptr<Tap> makeTap(escort::wire::Participant& p, const std::string& topic,
-                             fdds::DataReaderListener* listener, fdds::StatusMask mask) {
+std::unique_ptr<Tap> makeTap(escort::wire::Participant& p, const std::string& topic, int min_depth) {
   for (const auto& r : rows())
-    if (r.info.name == topic) return r.factory(p, topic, listener, mask);
+    if (r.info.name == topic) return r.factory(p, topic, min_depth);
   throw UsageError("unknown topic '" + topic + "'");
 }
 

@@ -44,9 +44,9 @@ class Tap {
   virtual std::size_t undecodable() const = 0;
 };
 
-/// @brief A tap on @p topic (a full name from missionTopics()) of @p p.
-std::unique_ptr<Tap> makeTap(escort::wire::Participant& p, const std::string& topic,
-                             eprosima::fastdds::dds::DataReaderListener* listener = nullptr,
-                             eprosima::fastdds::dds::StatusMask mask = eprosima::fastdds::dds::StatusMask::none());
+/// @brief A tap on @p topic (a full name from missionTopics()) of @p p, with the topic's reader
+/// profile; a KEEP_LAST history of at least @p min_depth samples when that is more than the
+/// profile's (a monitor that polls must not lose the clock's samples to a depth of 16).
+std::unique_ptr<Tap> makeTap(escort::wire::Participant& p, const std::string& topic, int min_depth = 0);
 
 }  // namespace escort::tools::spy
