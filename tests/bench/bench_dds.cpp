@@ -81,10 +81,11 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
     else if (a == "--no-32")
       o.big = false;
     else if (a == "--help" || a == "-h") {
-      std::cout << "escort-bench-dds [--domain D] [--runs N] [--no-32] [--spy CMD]: DDS lockstep vs one process on the\n"
-                   "default mission (N DDS runs, default 3, each between two one-process runs; the ratio of the\n"
-                   "medians), tick round trip, scout memory, 32 scouts; with --spy 'robots --json' each DDS run is\n"
-                   "followed by one with `escort-spy CMD` watching it (spy_over_plain_ratio). The last line is JSON.\n";
+      std::cout
+          << "escort-bench-dds [--domain D] [--runs N] [--no-32] [--spy CMD]: DDS lockstep vs one process on the\n"
+             "default mission (N DDS runs, default 3, each between two one-process runs; the ratio of the\n"
+             "medians), tick round trip, scout memory, 32 scouts; with --spy 'robots --json' each DDS run is\n"
+             "followed by one with `escort-spy CMD` watching it (spy_over_plain_ratio). The last line is JSON.\n";
       return 0;
     } else {
       std::cerr << "escort-bench-dds: unknown argument " << a << "\n";

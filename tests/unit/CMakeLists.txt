@@ -33,5 +33,5 @@ target_link_libraries(test_validate PRIVATE escort::wire)
 target_include_directories(test_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/chaos)
 
 # escort-spy's pieces that need no participant: the --filter expressions, the map's rendering.
-escort_add_unit_test(test_tools tools/test_spy_filter.cpp)
+escort_add_unit_test(test_tools tools/test_spy_filter.cpp tools/test_spy_map_render.cpp)
 target_link_libraries(test_tools PRIVATE escort_spy_filter)

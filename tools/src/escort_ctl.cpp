@@ -3,10 +3,10 @@
 // them too); `escort-ctl get` prints the weights in force; `escort-ctl pub pose` writes robot poses
 // (tests, manual pokes: the only tool that writes a mission topic besides the mission's own).
 #include <chrono>
-#include <thread>
 #include <cstdio>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "escort/app/cli.hpp"
 #include "escort/core/error.hpp"

@@ -124,8 +124,7 @@ void Discovery::on_participant_discovery(fdds::DomainParticipant*, rtps::Partici
       e.change = "gone";
       e.reason = "DROPPED_PARTICIPANT (lease expired)";
   }
-  if (!p.host.empty() && e.change == "new")
-    e.reason += " host " + p.host + " pid " + std::to_string(p.pid);
+  if (!p.host.empty() && e.change == "new") e.reason += " host " + p.host + " pid " + std::to_string(p.pid);
   push(std::move(e));
 }
 
@@ -213,8 +212,8 @@ std::vector<std::string> incompatibilities(const EndpointEntry& w, const Endpoin
     why.push_back("liveliness: reader asks " + livelinessName(q.m_liveliness) + ", writer offers " +
                   livelinessName(o.m_liveliness));
   if (q.m_liveliness.lease_duration < o.m_liveliness.lease_duration)
-    why.push_back("liveliness lease: reader asks " + durationName(q.m_liveliness.lease_duration) +
-                  ", writer offers " + durationName(o.m_liveliness.lease_duration));
+    why.push_back("liveliness lease: reader asks " + durationName(q.m_liveliness.lease_duration) + ", writer offers " +
+                  durationName(o.m_liveliness.lease_duration));
   if (o.m_ownership.kind != q.m_ownership.kind) why.push_back("ownership: writer and reader differ");
   if (o.m_disablePositiveACKs.enabled && !q.m_disablePositiveACKs.enabled)
     why.push_back("disable positive ACKs: the writer has it, the reader does not (Fast DDS refuses)");

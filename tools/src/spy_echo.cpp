@@ -104,8 +104,8 @@ EchoPrinter::EchoPrinter(EchoPrintOptions o) : options_(std::move(o)) {
   try {
     filter_ = std::make_unique<Filter>(Filter::parse(options_.filter));
   } catch (const FilterError& e) {
-    throw UsageError("--filter: " + std::string(e.what()) + " at position " + std::to_string(e.position()) +
-                     ":\n  " + options_.filter + "\n  " + std::string(e.position(), ' ') + "^");
+    throw UsageError("--filter: " + std::string(e.what()) + " at position " + std::to_string(e.position()) + ":\n  " +
+                     options_.filter + "\n  " + std::string(e.position(), ' ') + "^");
   }
 }
 
@@ -155,14 +155,15 @@ namespace {
 int runEcho(const EchoCommandOptions& o, const Globals& g) {
   const std::string topic = resolveTopic(o.topic);
   EchoPrinter printer(o.print);  // a bad --filter: exit 2 before joining the domain
-  if (!o.from.empty()) throw UsageError("--from: this escort-spy was built without recordings (spy_record)");  // rec: replace with `return echoFromFile(o);`
+  if (!o.from.empty())
+    throw UsageError("--from: this escort-spy was built without recordings (spy_record)");  // rec: replace with `return
+                                                                                            // echoFromFile(o);`
   auto p = joinDomain(g);
   auto tap = makeTap(*p, topic, 400);  // the clock comes faster than a terminal prints
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout);
   std::size_t printed = 0;
   auto done = [&] { return o.count > 0 && printed >= o.count; };
-  while (!escort::wire::stopRequested() && !done() &&
-         (o.timeout <= 0 || std::chrono::steady_clock::now() < deadline)) {
+  while (!escort::wire::stopRequested() && !done() && (o.timeout <= 0 || std::chrono::steady_clock::now() < deadline)) {
     if (!tap->reader()->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 200'000'000))) continue;
     tap->drain([&](const Json& j, const SampleMeta& m, std::size_t) {
       if (!done() && printer.print(j, m, std::cout)) ++printed;

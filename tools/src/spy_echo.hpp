@@ -2,10 +2,11 @@
 /// @file spy_echo.hpp
 /// @brief How `escort-spy echo` prints one sample (human-readable, --json, --field, --filter,
 /// --info), reusable by any source of samples: the live reader and `echo --from FILE` (spy_record).
+#include <fastdds/rtps/common/Guid.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/rtps/common/Guid.h>
 #include <iosfwd>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -19,10 +20,10 @@ class Filter;  // spy_filter.hpp
 
 /// @brief Where a sample came from (the SampleInfo's parts that --info prints).
 struct SampleMeta {
-  std::string topic;                     ///< full topic name, e.g. "escort/pose"
-  std::int64_t source_timestamp_ns = 0;  ///< writer's source timestamp, ns since the epoch
-  std::string writer_guid;               ///< e.g. "01.0f.3c.5a.10.27.00.00.01.00.00.00|0.0.1.3"
-  std::uint64_t sequence_number = 0;     ///< the writer's RTPS sequence number of the sample
+  std::string topic;                        ///< full topic name, e.g. "escort/pose"
+  std::int64_t source_timestamp_ns = 0;     ///< writer's source timestamp, ns since the epoch
+  std::string writer_guid;                  ///< e.g. "01.0f.3c.5a.10.27.00.00.01.00.00.00|0.0.1.3"
+  std::uint64_t sequence_number = 0;        ///< the writer's RTPS sequence number of the sample
   std::int64_t reception_timestamp_ns = 0;  ///< when this process received it (0: unknown)
 };
 

@@ -72,9 +72,9 @@ std::vector<Token> tokenize(const std::string& s) {
       if (j == s.size()) throw FilterError("unterminated string", i);
       t.kind = Tok::STRING;
       i = j + 1;
-    } else if (std::isdigit(static_cast<unsigned char>(c)) || ((c == '-' || c == '+') && i + 1 < s.size() &&
-                                                                (std::isdigit(static_cast<unsigned char>(s[i + 1])) ||
-                                                                 s[i + 1] == '.'))) {
+    } else if (std::isdigit(static_cast<unsigned char>(c)) ||
+               ((c == '-' || c == '+') && i + 1 < s.size() &&
+                (std::isdigit(static_cast<unsigned char>(s[i + 1])) || s[i + 1] == '.'))) {
       char* end = nullptr;
       t.number = std::strtod(s.c_str() + i, &end);
       t.kind = Tok::NUMBER;

@@ -19,8 +19,7 @@ namespace escort::tools::spy {
 /// @brief A filter expression that does not parse: what was expected, and where.
 class FilterError : public std::runtime_error {
  public:
-  FilterError(const std::string& what, std::size_t position)
-      : std::runtime_error(what), position_(position) {}
+  FilterError(const std::string& what, std::size_t position) : std::runtime_error(what), position_(position) {}
   /// @brief Offset of the offending character in the expression, 0-based.
   std::size_t position() const { return position_; }
 

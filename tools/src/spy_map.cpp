@@ -49,7 +49,7 @@ class MapModel {
   MapView view_;
   std::map<int, MapView::Robot> robots_;
   std::map<long, std::pair<std::uint64_t, std::pair<double, double>>> sighted_;  // id -> (tick, x, y)
-  std::vector<std::pair<std::uint32_t, std::uint8_t>> early_cells_;  // patches before the terrain
+  std::vector<std::pair<std::uint32_t, std::uint8_t>> early_cells_;              // patches before the terrain
   std::uint64_t tick_ = 0;
   std::size_t known_count_ = 0;
 };
@@ -93,11 +93,12 @@ void MapModel::onReport(const msg::Report& r) {
 
 void MapModel::poll() {
   const auto skip = [](const fdds::SampleInfo&) {};
-  escort::wire::takeEach<msg::TerrainTile>(terrain_, [&](const auto& t, const auto&) { onTile(t); }, skip);
-  escort::wire::takeEach<msg::Report>(report_, [&](const auto& r, const auto&) { onReport(r); }, skip);
+  escort::wire::takeEach<msg::TerrainTile>(
+      terrain_, [&](const auto& t, const auto&) { onTile(t); }, skip);
+  escort::wire::takeEach<msg::Report>(
+      report_, [&](const auto& r, const auto&) { onReport(r); }, skip);
   escort::wire::takeEach<msg::RobotPose>(
-      pose_, [&](const auto& p, const auto&) { setRobot(p.robot_id(), p.role() == msg::CONVOY, p.x(), p.y()); },
-      skip);
+      pose_, [&](const auto& p, const auto&) { setRobot(p.robot_id(), p.role() == msg::CONVOY, p.x(), p.y()); }, skip);
   escort::wire::takeEach<msg::TeamPoses>(
       team_,
       [&](const msg::TeamPoses& t, const auto&) {
@@ -123,7 +124,8 @@ std::string statusLine(const MapModel& m, const MapCamera& cam, int follow, int 
   const auto& v = m.view();
   const double pct = v.terrain.empty() ? 0 : 100.0 * m.knownCells() / static_cast<double>(v.terrain.size());
   char buf[256];
-  std::snprintf(buf, sizeof buf, "tick %llu  map %dx%d  known %.1f%%  1 px = %d cell%s  %s  C convoy, N scout, X intruder  [+ - 0 q]",
+  std::snprintf(buf, sizeof buf,
+                "tick %llu  map %dx%d  known %.1f%%  1 px = %d cell%s  %s  C convoy, N scout, X intruder  [+ - 0 q]",
                 static_cast<unsigned long long>(m.tick()), v.width, v.height, pct, cam.scale, cam.scale > 1 ? "s" : "",
                 follow >= 0 ? ("follow " + std::to_string(follow)).c_str() : "whole map");
   std::string s = buf;
@@ -185,8 +187,7 @@ int runMap(const MapOptions& o, const Globals& g) {
 Run setupMap(CLI::App& cmd) {
   auto o = std::make_shared<MapOptions>();
   cmd.add_option("--follow", o->follow, "keep robot ID in the middle (0 is the convoy)");
-  cmd.add_option("--scale", o->scale, "cells per map pixel (default: the whole map fits)")->check(
-      CLI::PositiveNumber);
+  cmd.add_option("--scale", o->scale, "cells per map pixel (default: the whole map fits)")->check(CLI::PositiveNumber);
   cmd.add_flag("--once", o->once, "print one frame after --wait seconds and exit (so does a non-terminal)");
   cmd.add_option("--wait", o->wait, "with --once: seconds to listen before drawing")->capture_default_str();
   cmd.add_flag("--no-colour", o->no_colour, "ASCII only: '#' obstacle, ':' known terrain");

@@ -43,9 +43,9 @@ class TopicRate {
       const auto sys_now = std::chrono::system_clock::now().time_since_epoch();
       // The reception time on the steady clock: now less the time since the sample arrived.
       const auto age = std::chrono::nanoseconds(
-          m.reception_timestamp_ns > 0 ? std::chrono::duration_cast<std::chrono::nanoseconds>(sys_now).count() -
-                                             m.reception_timestamp_ns
-                                       : 0);
+          m.reception_timestamp_ns > 0
+              ? std::chrono::duration_cast<std::chrono::nanoseconds>(sys_now).count() - m.reception_timestamp_ns
+              : 0);
       arrivals_.push_back({now - std::max(age, std::chrono::nanoseconds(0)), bytes});
       ++total_;
     });
@@ -155,8 +155,9 @@ Run setup(CLI::App& cmd, bool bandwidth) {
   cmd.add_flag("--all", o->all, "every escort topic a writer offers, picked up as it appears");
   cmd.add_option("--window", o->window, "seconds of samples the figures cover")->capture_default_str();
   cmd.add_option("--seconds", o->seconds, "stop after this many seconds (0: at Ctrl-C)")->capture_default_str();
-  cmd.add_option("--interval", o->interval, "seconds between refreshes")->capture_default_str()->check(
-      CLI::PositiveNumber);
+  cmd.add_option("--interval", o->interval, "seconds between refreshes")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd.add_flag("--json", o->json, "one JSON object per topic and refresh instead of the table");
   return [o](const Globals& g) { return runRate(*o, g); };
 }

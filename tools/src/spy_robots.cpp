@@ -102,8 +102,8 @@ class RobotsMonitor : public fdds::DomainParticipantListener {
   };
   std::mutex mutex_;
   std::map<int, Robot> robots_;
-  std::map<std::string, Peer> peers_;                         // by GUID prefix
-  std::map<rtps::InstanceHandle_t, int> instances_;           // pose instance -> robot id
+  std::map<std::string, Peer> peers_;                // by GUID prefix
+  std::map<rtps::InstanceHandle_t, int> instances_;  // pose instance -> robot id
   std::uint64_t world_tick_ = 0;
   std::string phase_ = "unknown";
   const std::string host_ = hostName();
@@ -286,8 +286,8 @@ std::string table(const Json& j) {
                   r["id"].get<int>(), r["role"].get<std::string>().c_str(), r["state"].get<std::string>().c_str(),
                   r["cause"].get<std::string>().c_str(), r["behaviour"].get<std::string>().c_str(),
                   r["x"].get<double>(), r["y"].get<double>(), r["last_seen_s"].get<double>(),
-                  r["lag_ticks"].get<long long>(), r["samples_lost"].get<unsigned long long>(),
-                  r["pid"].get<long>(), r["host"].get<std::string>().c_str());
+                  r["lag_ticks"].get<long long>(), r["samples_lost"].get<unsigned long long>(), r["pid"].get<long>(),
+                  r["host"].get<std::string>().c_str());
     out += line;
   }
   return out;
@@ -309,13 +309,18 @@ int runRobots(const RobotsOptions& o, const Globals& g) {
   auto next = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval));
   while (!escort::wire::stopRequested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    escort::wire::takeEach<msg::RobotPose>(pose, [&](const auto& s, const auto& i) { m.onPose(s, i); }, ignore);
-    escort::wire::takeEach<msg::Clock>(clock, [&](const auto& s, const auto&) { m.onClock(s); }, ignore);
+    escort::wire::takeEach<msg::RobotPose>(
+        pose, [&](const auto& s, const auto& i) { m.onPose(s, i); }, ignore);
+    escort::wire::takeEach<msg::Clock>(
+        clock, [&](const auto& s, const auto&) { m.onClock(s); }, ignore);
     if (report) {
-      escort::wire::takeEach<msg::Report>(report, [&](const auto& s, const auto& i) { m.onReport(s, i); }, ignore);
-      escort::wire::takeEach<msg::TeamPoses>(team, [&](const auto& s, const auto&) { m.onTeam(s); }, ignore);
+      escort::wire::takeEach<msg::Report>(
+          report, [&](const auto& s, const auto& i) { m.onReport(s, i); }, ignore);
+      escort::wire::takeEach<msg::TeamPoses>(
+          team, [&](const auto& s, const auto&) { m.onTeam(s); }, ignore);
     }
-    escort::wire::takeEach<msg::Status>(status, [&](const auto& s, const auto&) { m.onStatus(s); }, ignore);
+    escort::wire::takeEach<msg::Status>(
+        status, [&](const auto& s, const auto&) { m.onStatus(s); }, ignore);
     if (Clock::now() < next) continue;
     next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval));
     fdds::SampleLostStatus lost;
@@ -335,8 +340,9 @@ int runRobots(const RobotsOptions& o, const Globals& g) {
 
 Run setupRobots(CLI::App& cmd) {
   auto o = std::make_shared<RobotsOptions>();
-  cmd.add_option("--interval", o->interval, "seconds between refreshes")->capture_default_str()->check(
-      CLI::PositiveNumber);
+  cmd.add_option("--interval", o->interval, "seconds between refreshes")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd.add_option("--seconds", o->seconds, "stop after this many seconds (0: at Ctrl-C)")->capture_default_str();
   cmd.add_option("--stale", o->stale, "seconds of silence after which a robot is STALE")->capture_default_str();
   cmd.add_flag("--json", o->json, "one JSON object per refresh instead of the table");

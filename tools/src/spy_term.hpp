@@ -2,8 +2,9 @@
 /// @file spy_term.hpp
 /// @brief escort-spy's terminal: tables refreshed in place (plain ANSI), and the raw keyboard mode
 /// of `map` that is always undone (RAII, and on SIGINT/SIGTERM through the stop flag).
-#include <string>
 #include <termios.h>
+
+#include <string>
 
 namespace escort::tools::spy {
 

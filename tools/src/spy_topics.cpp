@@ -21,8 +21,8 @@ class TypedTap : public Tap {
 
   std::size_t drain(const SampleSink& sink) override {
     std::size_t n = 0;
-    for (escort::wire::TakeStatus s; (s = escort::wire::takeNext(reader_, sample_, info_)) !=
-                                     escort::wire::TakeStatus::NONE;) {
+    for (escort::wire::TakeStatus s;
+         (s = escort::wire::takeNext(reader_, sample_, info_)) != escort::wire::TakeStatus::NONE;) {
       ++n;
       if (s == escort::wire::TakeStatus::UNDECODABLE) {
         ++undecodable_;

@@ -16,9 +16,9 @@ namespace escort::tools::spy {
 
 /// @brief One of escort's topics.
 struct TopicInfo {
-  std::string name;       ///< "escort/pose"
-  std::string short_name; ///< "pose"
-  std::string type_name;  ///< the registered type, "escort::msg::RobotPose"
+  std::string name;        ///< "escort/pose"
+  std::string short_name;  ///< "pose"
+  std::string type_name;   ///< the registered type, "escort::msg::RobotPose"
 };
 
 /// @brief Every topic of the wire contract (idl/escort.idl), in DESIGN.md's order.

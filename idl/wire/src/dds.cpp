@@ -18,11 +18,11 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <filesystem>
 #include <fstream>
-#include <regex>
-#include <sstream>
 #include <iterator>
 #include <mutex>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <thread>
 #include <vector>
 

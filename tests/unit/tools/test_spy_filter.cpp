@@ -1,8 +1,8 @@
 // escort-spy's --filter expressions (tools/src/spy_filter.hpp): what they select, and where a bad
 // one is reported.
-#include "spy_filter.hpp"
-
 #include <gtest/gtest.h>
+
+#include "spy_filter.hpp"
 
 using escort::tools::spy::Filter;
 using escort::tools::spy::FilterError;
@@ -41,7 +41,7 @@ TEST(SpyFilter, comparesNumbersAndStrings) {
 }
 
 TEST(SpyFilter, combinesWithPrecedenceAndParentheses) {
-  EXPECT_TRUE(sel("robot_id == 9 || robot_id == 3 && tick == 120"));   // && binds tighter
+  EXPECT_TRUE(sel("robot_id == 9 || robot_id == 3 && tick == 120"));  // && binds tighter
   EXPECT_FALSE(sel("(robot_id == 9 || robot_id == 3) && tick == 7"));
   EXPECT_TRUE(sel("!(robot_id == 9) && !finished"));
   EXPECT_TRUE(sel("((((tick > 100))))"));
@@ -65,13 +65,13 @@ TEST(SpyFilter, missingFieldsAndMixedTypesAreFalse) {
 }
 
 TEST(SpyFilter, reportsWhereABadExpressionFails) {
-  EXPECT_EQ(errorAt("robot_id == "), 12u);         // nothing after the operator
-  EXPECT_EQ(errorAt("robot_id = 3"), 9u);          // a single '='
-  EXPECT_EQ(errorAt("(robot_id == 3"), 14u);       // no ')'
+  EXPECT_EQ(errorAt("robot_id == "), 12u);    // nothing after the operator
+  EXPECT_EQ(errorAt("robot_id = 3"), 9u);     // a single '='
+  EXPECT_EQ(errorAt("(robot_id == 3"), 14u);  // no ')'
   EXPECT_EQ(errorAt("robot_id == 3 &&"), 16u);
   EXPECT_EQ(errorAt(R"(behaviour == "MC)"), 13u);  // unterminated string
   EXPECT_EQ(errorAt("tick == 3 4"), 10u);
-  EXPECT_EQ(errorAt("1 < tick < 3"), 9u);          // comparisons do not chain
+  EXPECT_EQ(errorAt("1 < tick < 3"), 9u);  // comparisons do not chain
   EXPECT_EQ(errorAt(""), 0u);
   EXPECT_EQ(errorAt("x == 3abc"), 6u);
 }
