@@ -36,3 +36,7 @@ escort_add_unit_test(test_security wire/test_security.cpp)
 target_link_libraries(test_security PRIVATE escort::wire)
 target_compile_definitions(test_security PRIVATE ESCORT_QOS_FILE_FOR_TESTS="${ESCORT_CONFIG_DIR}/escort_qos.xml")
 target_include_directories(test_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/chaos)
+
+# escort-spy's pieces that need no participant: the --filter expressions, the map's rendering.
+escort_add_unit_test(test_tools tools/test_spy_filter.cpp tools/test_spy_map_render.cpp)
+target_link_libraries(test_tools PRIVATE escort_spy_filter)
