@@ -7,8 +7,20 @@ add_library(escort_tools_convert STATIC src/convert.cpp)
 target_include_directories(escort_tools_convert PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(escort_tools_convert PUBLIC escort::wire nlohmann_json::nlohmann_json)
 
+# escort-spy record / play / echo --from (spy_record*.cpp): SQLite recordings that carry the IDL
+# they were made with (idl/escort.idl, embedded; a change of the IDL reconfigures).
+find_package(SQLite3 REQUIRED)
+set(ESCORT_IDL_FILE ${PROJECT_SOURCE_DIR}/idl/escort.idl)
+file(READ ${ESCORT_IDL_FILE} ESCORT_IDL_TEXT)
+configure_file(src/escort_idl_text.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/escort_idl_text.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ESCORT_IDL_FILE})
+add_library(escort_spy_record STATIC src/spy_record.cpp src/spy_record_db.cpp)
+target_include_directories(escort_spy_record PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(escort_spy_record PUBLIC escort_tools_convert escort::app PRIVATE SQLite::SQLite3)
+
 add_executable(escort-spy src/escort_spy.cpp)
 target_link_libraries(escort-spy PRIVATE escort_tools_convert escort::app)
+target_link_libraries(escort-spy PRIVATE escort_spy_record)
 
 add_executable(escort-sim src/escort_sim.cpp)
 target_link_libraries(escort-sim PRIVATE escort::app nlohmann_json::nlohmann_json)
@@ -29,3 +41,11 @@ add_executable(escort-experiment
   src/escort_experiment_runner.cpp src/escort_experiment_summary.cpp src/escort_experiment_plot.cpp)
 target_link_libraries(escort-experiment PRIVATE escort::app yaml-cpp nlohmann_json::nlohmann_json)
 install(TARGETS escort-experiment)
+
+# escort-view: the mission live in a window; OpenCV's highgui (and the GUI stack it loads) is
+# linked into this program only.
+find_library(ESCORT_OPENCV_highgui_LIBRARY opencv_highgui REQUIRED)
+add_executable(escort-view src/escort_view.cpp src/view_state.cpp src/view_draw.cpp)
+target_link_libraries(escort-view PRIVATE escort::wire escort::app escort::opencv_imgcodecs
+  ${ESCORT_OPENCV_highgui_LIBRARY} nlohmann_json::nlohmann_json)
+install(TARGETS escort-view)

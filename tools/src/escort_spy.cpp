@@ -23,6 +23,7 @@
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/dds.hpp"
 #include "escort/wire/take.hpp"
+#include "spy_record.hpp"
 
 using namespace std::chrono_literals;
 namespace fdds = eprosima::fastdds::dds;
@@ -143,6 +144,8 @@ struct EchoOptions {
   std::string topic;
   std::size_t count = 0;
   double timeout = 0;
+  std::string from;  // a recording instead of the domain
+  bool json = false;
 };
 struct HzOptions {
   std::string topic;
@@ -164,9 +167,11 @@ struct Options {
   HzOptions hz;
   WaitOptions wait;
   PubOptions pub;
+  escort::tools::rec::RecordOptions record;
+  escort::tools::rec::PlayOptions play;
 };
 struct Subcommands {
-  CLI::App *list, *echo, *hz, *wait, *pub;
+  CLI::App *list, *echo, *hz, *wait, *pub, *record, *play;
 };
 
 Subcommands addOptions(CLI::App& app, Options& o) {
@@ -181,6 +186,12 @@ Subcommands addOptions(CLI::App& app, Options& o) {
   sub.echo->add_option("-n,--count", o.echo.count, "stop after this many samples (0: never)")->capture_default_str();
   sub.echo->add_option("--timeout", o.echo.timeout,
                        "give up after this many seconds; exit 1 if nothing came (0: never)");
+  sub.echo->add_option("--from", o.echo.from, "read a recording (escort-spy record) instead of the domain");
+  sub.echo->add_flag("--json", o.echo.json, "one JSON object per line (what echo prints anyway)");
+  sub.record = app.add_subcommand("record", "record the mission's samples into an SQLite file");
+  escort::tools::rec::addRecordOptions(*sub.record, o.record);
+  sub.play = app.add_subcommand("play", "republish a recording on a domain");
+  escort::tools::rec::addPlayOptions(*sub.play, o.play);
 
   sub.hz = app.add_subcommand("hz", "measure the sample rate of a topic");
   sub.hz->add_option("topic", o.hz.topic, "topic to read")->required();
@@ -210,6 +221,14 @@ int runList(int domain, const ListOptions& o) {
 }
 
 int runEcho(int domain, const EchoOptions& o) {
+  if (!o.from.empty()) {
+    std::size_t n = 0;
+    escort::tools::rec::readRecording(o.from, escort::tools::rec::missionTopic(o.topic), [&](const auto& s) {
+      std::cout << s.json.dump() << "\n";
+      return o.count == 0 || ++n < o.count;
+    });
+    return 0;
+  }
   escort::wire::Participant p(domain, "escort-spy");
   const auto n =
       readers().at(topicKey(o.topic))(p, o.count, o.timeout, [](const auto& j) { std::cout << j.dump() << std::endl; });
@@ -286,6 +305,11 @@ int main(int argc, char** argv) {
     if (*sub.wait) return runWait(d, o.wait);
     if (*sub.hz) return runHz(d, o.hz);
     if (*sub.pub) return runPub(d, o.pub);
+    const escort::tools::rec::Join join = [](int domain, fdds::DomainParticipantListener* l) {
+      return std::make_unique<escort::wire::Participant>(domain, "escort-spy", l);
+    };
+    if (*sub.record) return escort::tools::rec::runRecord(d, join, o.record);
+    if (*sub.play) return escort::tools::rec::runPlay(d, join, o.play);
     return 0;
   });
 }
