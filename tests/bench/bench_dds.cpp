@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "escort/app/report.hpp"
@@ -55,7 +57,8 @@ double median(std::vector<double> v) {
 
 struct Options {
   int domain = 90, runs = 3;
-  bool big = true;  ///< also the 32-scout mission
+  bool big = true;     ///< also the 32-scout mission
+  std::string attach;  ///< a monitor command (sh) to run beside extra DDS runs, e.g. "escort-spy record x.db"
 };
 
 // The command line; an exit code when the program should stop (--help, a bad argument).
@@ -68,10 +71,15 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
       o.runs = std::max(1, std::stoi(argv[++i]));
     else if (a == "--no-32")
       o.big = false;
+    else if (a == "--attach" && i + 1 < argc)
+      o.attach = argv[++i];
     else if (a == "--help" || a == "-h") {
-      std::cout << "escort-bench-dds [--domain D] [--runs N] [--no-32]: DDS lockstep vs one process on the default\n"
-                   "mission (N DDS runs, default 3, each between two one-process runs; the ratio of the medians),\n"
-                   "tick round trip, scout memory, 32 scouts; the last line is a JSON object.\n";
+      std::cout
+          << "escort-bench-dds [--domain D] [--runs N] [--no-32] [--attach CMD]: DDS lockstep vs one process on\n"
+             "the default mission (N DDS runs, default 3, each between two one-process runs; the ratio of the\n"
+             "medians), tick round trip, scout memory, 32 scouts; the last line is a JSON object.\n"
+             "--attach CMD: after each DDS run, one more with CMD (sh -c, ESCORT_DOMAIN set) started 2 s before\n"
+             "the mission and SIGTERMed after it: attach_slowdown = its median mission time / the plain one - 1.\n";
       return 0;
     } else {
       std::cerr << "escort-bench-dds: unknown argument " << a << "\n";
@@ -83,6 +91,7 @@ std::optional<int> parseArgs(int argc, char** argv, Options& o) {
 
 // What the interleaved runs measured.
 struct Samples {
+  std::vector<double> attached_runs;  // --attach: mission_s with the monitor beside the mission
   std::vector<double> sim_runs, dds_runs, dds_walls, rtt50, rtt99, rtt_mean, slow_share;
   nlohmann::json sim_report;
   int rc = 0;
@@ -131,6 +140,38 @@ void runDds(const fs::path& bin, const fs::path& work, int domain, int r, int ru
   fs::remove(work / "dds.json");
 }
 
+// One DDS run with @p cmd (sh -c) beside it on the same domain: its mission_s goes to s.attached_runs.
+void runAttached(const std::string& cmd, const fs::path& bin, const fs::path& work, int domain, Samples& s) {
+  std::fprintf(stderr, "escort-bench-dds: again, with '%s' attached ...\n", cmd.c_str());
+  setenv("ESCORT_DOMAIN", std::to_string(domain).c_str(), 1);
+  const std::string shell = "exec " + cmd;
+  const char* args[] = {"/bin/sh", "-c", shell.c_str(), nullptr};
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  const auto log = work / "attached.log";
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = -1;
+  const bool started = posix_spawn(&pid, args[0], &fa, nullptr, const_cast<char**>(args), environ) == 0;
+  posix_spawn_file_actions_destroy(&fa);
+  if (!started) {
+    s.rc = -1;
+    return;
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // the monitor joins and matches first
+  const int rc = run({(bin / "escort-launch").string(), "-q", "--domain", std::to_string(domain), "--report",
+                      (work / "attached.json").string(), "--stats", (work / "stats.json").string(), "--logs",
+                      (work / "logs-attached").string()},
+                     work / "launch-attached.log");
+  kill(pid, SIGTERM);
+  waitpid(pid, nullptr, 0);
+  const auto stats = readJson(work / "stats.json");
+  if (rc != 0 || !stats.is_object() || readJson(work / "attached.json") != s.sim_report) s.rc = rc ? rc : 1;
+  if (stats.is_object()) s.attached_runs.push_back(stats["mission_s"].get<double>());
+  fs::remove(work / "stats.json");
+  fs::remove(work / "attached.json");
+}
+
 struct Big {
   bool completed = false;
   double wall_s = 0;
@@ -169,6 +210,11 @@ nlohmann::ordered_json summary(const Samples& s, const Big& b) {
   j["scout_rss_mb"] = s.scout_rss;
   j["scouts32_completed"] = b.completed;
   j["scouts32_wall_s"] = b.wall_s;
+  if (!s.attached_runs.empty()) {
+    j["attached_runs_s"] = s.attached_runs;
+    j["attached_mission_s"] = median(s.attached_runs);
+    j["attach_slowdown"] = mission_s > 0 ? median(s.attached_runs) / mission_s - 1 : 0.0;
+  }
   return j;
 }
 
@@ -186,7 +232,10 @@ int main(int argc, char** argv) {
   // medians.
   Samples s;
   runSim(s);
-  for (int r = 0; r < o.runs; ++r) runDds(bin, work, o.domain, r, o.runs, s);
+  for (int r = 0; r < o.runs; ++r) {
+    runDds(bin, work, o.domain, r, o.runs, s);
+    if (!o.attach.empty()) runAttached(o.attach, bin, work, o.domain + 2, s);
+  }
   const Big b = o.big ? run32(bin, work, o.domain + 1) : Big{};
 
   const auto j = summary(s, b);

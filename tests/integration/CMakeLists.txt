@@ -24,3 +24,6 @@ escort_add_process_test(test_lockstep_stall_rejoin 60 RUN_SERIAL TRUE)
 escort_add_process_test(test_discovery_server 62 RUN_SERIAL TRUE)
 escort_add_process_test(test_status_rate 64 RUN_SERIAL TRUE)
 escort_add_process_test(test_exit_codes 66 RUN_SERIAL TRUE)
+# Record, replay and the viewer (issue 16): domains 180-189.
+escort_add_process_test(test_record_replay 180 RUN_SERIAL TRUE)
+escort_add_process_test(test_view 182 RUN_SERIAL TRUE)

@@ -149,7 +149,7 @@ bool ViewApp::handleKey(int key, const cv::Mat& frame) {
 int ViewApp::runWindow() {
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
     throw escort::Error("no display (DISPLAY is not set); headless: --png FILE --at-tick N");
-  cv::namedWindow(kWindow, cv::WINDOW_AUTOSIZE);
+  cv::namedWindow(kWindow, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);  // Qt: no tool or status bar
   cv::moveWindow(kWindow, 0, 0);
   cv::Mat frame;
   bool redraw = true, told_layout = false, told_end = false;

@@ -1,5 +1,6 @@
 #include "view_draw.hpp"
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "escort/core/intruder_layer.hpp"
@@ -41,8 +42,17 @@ Grid<std::uint32_t> renderState(const ViewState& s, const DrawOptions& o) {
   MissionPicture pic;
   pic.map = s.map();
   pic.known = o.known_overlay ? &s.known() : nullptr;
-  for (const auto& t : s.track())
-    if (!at_status || t.tick <= st->tick) pic.trajectory.push_back(t.pose);
+  // The clock reader keeps the last 16 ticks: fill the gaps of a fast mission cell by cell.
+  for (const auto& t : s.track()) {
+    if (at_status && t.tick > st->tick) break;
+    if (!pic.trajectory.empty()) {
+      const Pose a = pic.trajectory.back();
+      const int steps = static_cast<int>(std::hypot(t.pose.x - a.x, t.pose.y - a.y));
+      for (int i = 1; i < steps; ++i)
+        pic.trajectory.push_back({a.x + (t.pose.x - a.x) * i / steps, a.y + (t.pose.y - a.y) * i / steps});
+    }
+    pic.trajectory.push_back(t.pose);
+  }
   pic.plan = s.plan();
   pic.convoy = *convoy;
   for (const auto& [id, r] : s.scouts()) pic.scouts.push_back(r);

@@ -13,7 +13,7 @@ namespace escort::tools::view {
 /// @brief Height of the status bar above the map (pixels).
 inline constexpr int kBarHeight = 48;
 /// @brief Smallest frame width (pixels), so that the status bar has room on narrow maps.
-inline constexpr int kMinWidth = 360;
+inline constexpr int kMinWidth = 440;
 
 /// @brief What the frame shows.
 struct DrawOptions {
