@@ -166,7 +166,10 @@ void runAttached(const std::string& cmd, const fs::path& bin, const fs::path& wo
   kill(pid, SIGTERM);
   waitpid(pid, nullptr, 0);
   const auto stats = readJson(work / "stats.json");
-  if (rc != 0 || !stats.is_object() || readJson(work / "attached.json") != s.sim_report) s.rc = rc ? rc : 1;
+  if (rc != 0 || !stats.is_object() || readJson(work / "attached.json") != s.sim_report) {
+    std::fprintf(stderr, "escort-bench-dds: the attached run failed (exit %d) or its report differs\n", rc);
+    s.rc = rc ? rc : 1;
+  }
   if (stats.is_object()) s.attached_runs.push_back(stats["mission_s"].get<double>());
   fs::remove(work / "stats.json");
   fs::remove(work / "attached.json");

@@ -1,10 +1,13 @@
 #include "spy_record.hpp"
 
 #include <fastrtps/rtps/writer/WriterDiscoveryInfo.h>
+#include <sched.h>
 
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -213,7 +216,8 @@ class Recorder : public fdds::DomainParticipantListener {
   // The full names of @p given (every mission topic when empty); checked before the file is made.
   static std::vector<std::string> resolveTopics(const std::vector<std::string>& given) {
     std::vector<std::string> all;
-    for (const auto& c : codecs()) all.push_back(c.name);
+    for (const auto& c : codecs())
+      if (c.name != wire::topic::kIntruders) all.push_back(c.name);
     if (given.empty()) return all;
     std::vector<std::string> out;
     for (const auto& g : given) out.push_back(missionTopic(g));
@@ -335,15 +339,35 @@ fdds::DataWriter* playWriter(wire::Participant& p, fdds::Publisher* pub, const C
   return w;
 }
 
+// What play writes: a writer per recorded topic; escort/intruders made from the clock when the
+// recording has the clock but not that topic (the recorder's default).
+struct PlayWriters {
+  std::map<std::int64_t, fdds::DataWriter*> by_topic;
+  std::int64_t clock_id = -1;
+  fdds::DataWriter* intruders = nullptr;
+};
+
+// escort/intruders of the clock @p bytes: the same states, as the world writes them for monitors.
+void writeIntrudersOf(const Bytes& bytes, fdds::DataWriter* w) {
+  thread_local escort::msg::ClockPubSubType type;
+  escort::msg::Clock clock;
+  if (!decodeCdr(type, bytes, clock)) return;
+  escort::msg::Intruders m;
+  m.tick(clock.tick());
+  m.intruders(clock.intruders());
+  wire::okOrWarn(w->write(&m) ? eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK
+                              : eprosima::fastrtps::types::ReturnCode_t::RETCODE_ERROR,
+                 "writing escort/intruders made from the recorded clock");
+}
+
 // Plays every message of @p db once, timed like the recording scaled by @p rate. False when stopped.
-bool playOnce(const RecordingReader& db, const std::map<std::int64_t, fdds::DataWriter*>& writers, double rate,
-              std::size_t& written) {
+bool playOnce(const RecordingReader& db, const PlayWriters& writers, double rate, std::size_t& written) {
   std::optional<std::int64_t> t0;
   const auto start = SteadyClock::now();
   RawSample s;
   db.forEach(std::nullopt, [&](const MessageRow& r) {
-    auto w = writers.find(r.topic_id);
-    if (w == writers.end()) return true;
+    auto w = writers.by_topic.find(r.topic_id);
+    if (w == writers.by_topic.end()) return true;
     if (!t0) t0 = r.timestamp_ns;
     if (rate > 0) {
       const auto offset = std::chrono::nanoseconds(static_cast<std::int64_t>((r.timestamp_ns - *t0) / rate));
@@ -356,6 +380,7 @@ bool playOnce(const RecordingReader& db, const std::map<std::int64_t, fdds::Data
                                             : eprosima::fastrtps::types::ReturnCode_t::RETCODE_ERROR,
                        "writing a recorded sample on " + w->second->get_topic()->get_name()))
       ++written;
+    if (r.topic_id == writers.clock_id && writers.intruders) writeIntrudersOf(r.data, writers.intruders);
     return true;
   });
   return !wire::stopRequested();
@@ -378,6 +403,11 @@ void addRecordOptions(CLI::App& cmd, RecordOptions& o) {
   cmd.add_option("--duration", o.duration, "stop after this many seconds (0: at the mission's end)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--keep-going", o.keep_going, "do not stop when the mission ends (final escort/status)");
+  cmd.add_option("--sched", o.sched,
+                 "idle: run under SCHED_IDLE, only on CPU time the mission leaves (so it does not slow it); other: "
+                 "the default scheduler")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"idle", "other"}));
 }
 
 void addPlayOptions(CLI::App& cmd, PlayOptions& o) {
@@ -397,6 +427,11 @@ void addPlayOptions(CLI::App& cmd, PlayOptions& o) {
 }
 
 int runRecord(int domain, const Join& join, const RecordOptions& o) {
+  if (o.sched == "idle") {  // before the participant: its threads inherit the policy
+    const sched_param none{};
+    if (sched_setscheduler(0, SCHED_IDLE, &none) != 0)
+      std::fprintf(stderr, "escort-spy: SCHED_IDLE refused (%s); recording at normal priority\n", std::strerror(errno));
+  }
   Recorder recorder(domain, join, o);
   return recorder.run();
 }
@@ -407,7 +442,8 @@ int runPlay(int domain, const Join& join, const PlayOptions& o) {
   auto p = join(o.domain.value_or(domain), nullptr);
   auto* pub = p->get()->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   if (!pub) throw Error("DDS: cannot create the player's publisher");
-  std::map<std::int64_t, fdds::DataWriter*> writers;
+  PlayWriters writers;
+  bool has_intruders = false;
   for (const auto& t : topics) {
     const Codec* c = findCodec(t.name);
     if (!c || c->type_name != t.type) {
@@ -415,8 +451,12 @@ int runPlay(int domain, const Join& join, const PlayOptions& o) {
                    t.name.c_str(), t.type.c_str());
       continue;
     }
-    writers[t.id] = playWriter(*p, pub, *c, t.qos);
+    writers.by_topic[t.id] = playWriter(*p, pub, *c, t.qos);
+    if (t.name == wire::topic::kClock) writers.clock_id = t.id;
+    has_intruders = has_intruders || t.name == wire::topic::kIntruders;
   }
+  if (writers.clock_id >= 0 && !has_intruders)
+    writers.intruders = p->writer(p->topic<escort::msg::IntrudersPubSubType>(wire::topic::kIntruders));
   if (!sleepFor(o.start_delay)) return 0;
   std::size_t written = 0;
   do {

@@ -23,10 +23,13 @@ using Join = std::function<std::unique_ptr<escort::wire::Participant>(
 /// @brief What `record` was given.
 struct RecordOptions {
   std::string file;
-  std::vector<std::string> topics;  ///< "pose" or "escort/pose"; empty: every mission topic
-  bool force = false;               ///< overwrite an existing file
-  double duration = 0;              ///< stop after this many seconds (0: at the mission's end or a signal)
-  bool keep_going = false;          ///< do not stop at the mission's end
+  /// "pose" or "escort/pose"; empty: every mission topic but escort/intruders, whose states the
+  /// clock carries too (the world writes it only while someone reads it; play makes it from the clock)
+  std::vector<std::string> topics;
+  bool force = false;          ///< overwrite an existing file
+  double duration = 0;         ///< stop after this many seconds (0: at the mission's end or a signal)
+  bool keep_going = false;     ///< do not stop at the mission's end
+  std::string sched = "idle";  ///< "idle": SCHED_IDLE, the recorder runs only on CPU time the mission leaves
 };
 
 /// @brief What `play` was given.
