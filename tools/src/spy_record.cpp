@@ -2,6 +2,7 @@
 
 #include <fastrtps/rtps/writer/WriterDiscoveryInfo.h>
 #include <sched.h>
+#include <sys/resource.h>
 
 #include <cerrno>
 #include <chrono>
@@ -404,10 +405,10 @@ void addRecordOptions(CLI::App& cmd, RecordOptions& o) {
       ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--keep-going", o.keep_going, "do not stop when the mission ends (final escort/status)");
   cmd.add_option("--sched", o.sched,
-                 "idle: run under SCHED_IDLE, only on CPU time the mission leaves (so it does not slow it); other: "
-                 "the default scheduler")
+                 "low: SCHED_BATCH at nice 19 (never preempts the mission, yields to it under load); idle: "
+                 "SCHED_IDLE (only CPU time nobody wants: starves on a busy machine); other: as started")
       ->capture_default_str()
-      ->check(CLI::IsMember({"idle", "other"}));
+      ->check(CLI::IsMember({"low", "idle", "other"}));
 }
 
 void addPlayOptions(CLI::App& cmd, PlayOptions& o) {
@@ -427,10 +428,12 @@ void addPlayOptions(CLI::App& cmd, PlayOptions& o) {
 }
 
 int runRecord(int domain, const Join& join, const RecordOptions& o) {
-  if (o.sched == "idle") {  // before the participant: its threads inherit the policy
+  if (o.sched != "other") {  // before the participant: its threads inherit the policy
     const sched_param none{};
-    if (sched_setscheduler(0, SCHED_IDLE, &none) != 0)
-      std::fprintf(stderr, "escort-spy: SCHED_IDLE refused (%s); recording at normal priority\n", std::strerror(errno));
+    if (sched_setscheduler(0, o.sched == "idle" ? SCHED_IDLE : SCHED_BATCH, &none) != 0 ||
+        (o.sched == "low" && setpriority(PRIO_PROCESS, 0, 19) != 0))
+      std::fprintf(stderr, "escort-spy: --sched %s refused (%s); recording at normal priority\n", o.sched.c_str(),
+                   std::strerror(errno));
   }
   Recorder recorder(domain, join, o);
   return recorder.run();

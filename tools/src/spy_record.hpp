@@ -26,10 +26,12 @@ struct RecordOptions {
   /// "pose" or "escort/pose"; empty: every mission topic but escort/intruders, whose states the
   /// clock carries too (the world writes it only while someone reads it; play makes it from the clock)
   std::vector<std::string> topics;
-  bool force = false;          ///< overwrite an existing file
-  double duration = 0;         ///< stop after this many seconds (0: at the mission's end or a signal)
-  bool keep_going = false;     ///< do not stop at the mission's end
-  std::string sched = "idle";  ///< "idle": SCHED_IDLE, the recorder runs only on CPU time the mission leaves
+  bool force = false;       ///< overwrite an existing file
+  double duration = 0;      ///< stop after this many seconds (0: at the mission's end or a signal)
+  bool keep_going = false;  ///< do not stop at the mission's end
+  /// "low": SCHED_BATCH at nice 19, so that the recorder never preempts the mission and yields to it
+  /// under load (SCHED_IDLE, "idle", starves outright on a busy machine); "other": as started
+  std::string sched = "low";
 };
 
 /// @brief What `play` was given.
