@@ -25,7 +25,7 @@
 #include "spy_map.hpp"
 #include "spy_rate.hpp"
 #include "spy_robots.hpp"
-// rec: record/play (#include "spy_record.hpp")
+#include "spy_record_hook.hpp"
 
 namespace spy = escort::tools::spy;
 namespace fdds = eprosima::fastdds::dds;
@@ -74,7 +74,8 @@ const spy::Command kCommands[] = {
     {"map", "a live top-down terminal view of the convoy's knowledge", spy::setupMap},
     {"qos-check", "writer/reader pairs on a topic whose QoS cannot match, and why", spy::setupQosCheck},
     {"wait", "wait until the mission reaches a tick (escort/status); exit 1 on timeout", setupWait},
-    // rec: record/play
+    {"record", "record the mission's samples into an SQLite file", spy::setupRecord},
+    {"play", "republish a recording on a domain", spy::setupPlay},
 };
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "spy_echo.hpp"
+#include "spy_record_hook.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -155,9 +156,7 @@ namespace {
 int runEcho(const EchoCommandOptions& o, const Globals& g) {
   const std::string topic = resolveTopic(o.topic);
   EchoPrinter printer(o.print);  // a bad --filter: exit 2 before joining the domain
-  if (!o.from.empty())
-    throw UsageError("--from: this escort-spy was built without recordings (spy_record)");  // rec: replace with `return
-                                                                                            // echoFromFile(o);`
+  if (!o.from.empty()) return echoFromFile(o);
   auto p = joinDomain(g);
   auto tap = makeTap(*p, topic, 400);  // the clock comes faster than a terminal prints
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout);
