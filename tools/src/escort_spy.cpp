@@ -9,6 +9,7 @@
 //   escort-spy qos-check                     writer/reader pairs whose QoS cannot match, and why
 //   escort-spy wait TICK                     wait until the mission reaches a tick (escort/status)
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -106,6 +107,10 @@ int main(int argc, char** argv) {
         throw escort::UsageError("`escort-spy pub` is `escort-ctl pub` now: the spy never writes to a mission topic");
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
     escort::wire::installStopSignals();
+    // UDP unless told otherwise (ESCORT_TRANSPORT=shm: shared memory too): Fast DDS 2.9 keeps open
+    // every shared-memory port it sent to until it exits, so a spy attached across missions would
+    // keep each mission's port files in /dev/shm.
+    ::setenv("ESCORT_TRANSPORT", "udp", 0);
     escort::wire::enableSecurity(security, "monitor");
     g.domain = escort::wire::resolveDomain(domain);
     for (auto& [sub, run] : runs)
