@@ -30,9 +30,9 @@ target_compile_definitions(test_wire PRIVATE ESCORT_QOS_FILE_FOR_TESTS="${ESCORT
 # escort_wire's validators, rejection counters and safe take (issue 14); raw CDR from tests/chaos.
 escort_add_unit_test(test_validate wire/test_validate.cpp)
 target_link_libraries(test_validate PRIVATE escort::wire)
+target_include_directories(test_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/chaos)
 
 # DDS Security's robot-id binding (issue 17): one secure participant on domain 166.
 escort_add_unit_test(test_security wire/test_security.cpp)
 target_link_libraries(test_security PRIVATE escort::wire)
 target_compile_definitions(test_security PRIVATE ESCORT_QOS_FILE_FOR_TESTS="${ESCORT_CONFIG_DIR}/escort_qos.xml")
-target_include_directories(test_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/chaos)
