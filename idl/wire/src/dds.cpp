@@ -368,6 +368,13 @@ Participant::~Participant() {
       kTeardownLimit, "deleting participant '" + name + "'");
 }
 
+namespace {
+std::string refusal(bool secure) {
+  return secure ? " (not in this identity's permissions, or the QoS profile is missing or invalid)"
+                : " (QoS profile missing or invalid?)";
+}
+}  // namespace
+
 Topic* Participant::makeTopic(const std::string& name, TypeSupport& type) {
   if (participant_->find_type(type.get_type_name()).empty())
     check(participant_->register_type(type), "registering type " + type.get_type_name());
@@ -379,13 +386,13 @@ Topic* Participant::makeTopic(const std::string& name, TypeSupport& type) {
 
 DataWriter* Participant::writer(Topic* t, DataWriterListener* listener, StatusMask mask) {
   DataWriter* w = publisher_->create_datawriter_with_profile(t, t->get_name(), listener, mask);
-  if (!w) throw Error("DDS: cannot create writer on " + t->get_name() + " (QoS profile missing or invalid?)");
+  if (!w) throw Error("DDS: cannot create writer on " + t->get_name() + refusal(security_log_ != nullptr));
   return w;
 }
 
 DataReader* Participant::reader(Topic* t, DataReaderListener* listener, StatusMask mask) {
   DataReader* r = subscriber_->create_datareader_with_profile(t, t->get_name(), listener, mask);
-  if (!r) throw Error("DDS: cannot create reader on " + t->get_name() + " (QoS profile missing or invalid?)");
+  if (!r) throw Error("DDS: cannot create reader on " + t->get_name() + refusal(security_log_ != nullptr));
   return r;
 }
 
