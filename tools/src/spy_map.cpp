@@ -1,6 +1,7 @@
 #include "spy_map.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -43,7 +44,9 @@ class MapModel {
  private:
   void onTile(const msg::TerrainTile& t);
   void onReport(const msg::Report& r);
-  void setRobot(int id, bool convoy, double x, double y) { robots_[id] = {id, convoy, x, y}; }
+  void setRobot(int id, bool convoy, double x, double y) {
+    if (id >= 0 && id <= 1024 && std::isfinite(x) && std::isfinite(y)) robots_[id] = {id, convoy, x, y};  // untrusted
+  }
 
   fdds::DataReader *terrain_, *report_, *pose_, *team_, *plan_;
   MapView view_;
@@ -88,7 +91,9 @@ void MapModel::onReport(const msg::Report& r) {
       ++known_count_;
     }
   }
-  for (const auto& s : r.sightings()) sighted_[s.intruder_id()] = {r.tick(), {s.x(), s.y()}};
+  for (const auto& s : r.sightings())
+    if (sighted_.size() < 4096 && std::isfinite(s.x()) && std::isfinite(s.y()))
+      sighted_[s.intruder_id()] = {r.tick(), {s.x(), s.y()}};
 }
 
 void MapModel::poll() {

@@ -4,6 +4,7 @@
 #include <fastrtps/rtps/participant/ParticipantDiscoveryInfo.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -94,6 +95,9 @@ class RobotsMonitor : public fdds::DomainParticipantListener {
 
  private:
   Robot& robot(int id);
+  bool plausible(const msg::RobotPose& p);
+  static constexpr int kMaxRobotId = 1024;
+  std::uint64_t rejected_ = 0;
   void bindWriter(Robot& r, const rtps::GUID_t& writer);
   struct Peer {
     std::string name, host;
@@ -108,6 +112,14 @@ class RobotsMonitor : public fdds::DomainParticipantListener {
   std::string phase_ = "unknown";
   const std::string host_ = hostName();
 };
+
+// Samples are untrusted: a robot id or pose no escort robot sends is dropped and counted, so that
+// an outsider can neither grow the table without bound nor put NaNs in it.
+bool RobotsMonitor::plausible(const msg::RobotPose& p) {
+  const bool ok = p.robot_id() >= 0 && p.robot_id() <= kMaxRobotId && std::isfinite(p.x()) && std::isfinite(p.y());
+  if (!ok) ++rejected_;
+  return ok;
+}
 
 Robot& RobotsMonitor::robot(int id) {
   auto& r = robots_[id];
@@ -171,6 +183,7 @@ void RobotsMonitor::on_requested_deadline_missed(fdds::DataReader* reader,
 
 void RobotsMonitor::onPose(const msg::RobotPose& p, const fdds::SampleInfo& info) {
   std::lock_guard lock(mutex_);
+  if (!plausible(p)) return;
   auto& r = robot(p.robot_id());
   instances_[info.instance_handle] = p.robot_id();
   bindWriter(r, info.sample_identity.writer_guid());
@@ -188,6 +201,7 @@ void RobotsMonitor::onPose(const msg::RobotPose& p, const fdds::SampleInfo& info
 
 void RobotsMonitor::onReport(const msg::Report& m, const fdds::SampleInfo& info) {
   std::lock_guard lock(mutex_);
+  if (!plausible(m.pose()) || m.pose().robot_id() != m.robot_id()) return;
   auto& r = robot(m.robot_id());
   bindWriter(r, info.sample_identity.writer_guid());
   if (r.have_seq && m.seq() > r.seq + 1) r.lost += m.seq() - r.seq - 1;  // a gap: samples the spy never got
@@ -204,6 +218,7 @@ void RobotsMonitor::onTeam(const msg::TeamPoses& t) {
   std::lock_guard lock(mutex_);
   if (t.poses().empty()) return;
   const auto& c = t.poses()[0];  // the convoy's own pose of the tick
+  if (!plausible(c)) return;
   auto& r = robot(c.robot_id());
   r.seen = Clock::now();
   r.role = "convoy";
@@ -219,7 +234,7 @@ void RobotsMonitor::onClock(const msg::Clock& c) {
   world_tick_ = std::max<std::uint64_t>(world_tick_, c.tick());
   const auto now = Clock::now();
   for (const auto& p : c.poses()) {
-    if (p.tick() == msg::HELLO_TICK) continue;  // a joining robot's hello: it has not acted yet
+    if (p.tick() == msg::HELLO_TICK || !plausible(p)) continue;  // a hello: that robot has not acted yet
     auto& r = robot(p.robot_id());
     r.seen = now;
     r.role = p.role() == msg::CONVOY ? "convoy" : "scout";
@@ -238,7 +253,10 @@ void RobotsMonitor::onStatus(const msg::Status& s) {
 
 Json RobotsMonitor::snapshot(double stale_s, std::uint64_t lost_total) {
   std::lock_guard lock(mutex_);
-  Json j{{"world_tick", world_tick_}, {"phase", phase_}, {"samples_lost_total", lost_total}};
+  Json j{{"world_tick", world_tick_},
+         {"phase", phase_},
+         {"samples_lost_total", lost_total},
+         {"rejected_samples", rejected_}};
   j["robots"] = Json::array();
   const auto now = Clock::now();
   for (auto& [id, r] : robots_) {
