@@ -16,8 +16,8 @@ for seed in 1 7 13; do
   done
   if ((seed == 1)); then
     wait_pid "$spy" 30 || fail "escort-spy list failed"
-    grep -A3 '"topic": "escort/clock"' "$WORK/spy.log" | grep -q '"readers": 9' || fail "the monitor missed the mission: $(cat "$WORK/spy.log")"
-    grep -A3 '"topic": "escort/status"' "$WORK/spy.log" | grep -q '"readers": 0' || fail "a quiet launcher read escort/status: $(cat "$WORK/spy.log")"
+    grep -A6 '"topic": "escort/clock"' "$WORK/spy.log" | grep -q '"readers_seen": 9' || fail "the monitor missed the mission: $(cat "$WORK/spy.log")"
+    grep -A6 '"topic": "escort/status"' "$WORK/spy.log" | grep -q '"readers_seen": 0' || fail "a quiet launcher read escort/status: $(cat "$WORK/spy.log")"
   fi
   if ! diff "$WORK/sim$seed.json" "$WORK/dds$seed.json"; then fail "seed $seed: the reports differ"; fi
   echo "seed $seed: identical ($(grep -o '"trajectory_digest": "[0-9a-f]*"' "$WORK/dds$seed.json"))"

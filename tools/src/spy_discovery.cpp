@@ -142,6 +142,7 @@ void Discovery::on_publisher_discovery(fdds::DomainParticipant*, rtps::WriterDis
   } else {
     auto& w = endpoints_[guid];
     w = EndpointEntry{true, guid, prefix, e.name, info.info.typeName().to_string(), info.info.m_qos, {}};
+    seen_[guid] = w;
     if (info.status == S::CHANGED_QOS_WRITER) e.change = "qos-changed", e.reason = "CHANGED_QOS_WRITER";
     e.reason += " [" + w.type + "]";
   }
@@ -162,6 +163,7 @@ void Discovery::on_subscriber_discovery(fdds::DomainParticipant*, rtps::ReaderDi
   } else {
     auto& r = endpoints_[guid];
     r = EndpointEntry{false, guid, prefix, e.name, info.info.typeName().to_string(), {}, info.info.m_qos};
+    seen_[guid] = r;
     if (info.status == S::CHANGED_QOS_READER) e.change = "qos-changed", e.reason = "CHANGED_QOS_READER";
     e.reason += " [" + r.type + "]";
   }
@@ -179,6 +181,13 @@ std::vector<EndpointEntry> Discovery::endpoints() {
   std::lock_guard lock(mutex_);
   std::vector<EndpointEntry> v;
   for (const auto& [k, e] : endpoints_) v.push_back(e);
+  return v;
+}
+
+std::vector<EndpointEntry> Discovery::endpointsSeen() {
+  std::lock_guard lock(mutex_);
+  std::vector<EndpointEntry> v;
+  for (const auto& [k, e] : seen_) v.push_back(e);
   return v;
 }
 

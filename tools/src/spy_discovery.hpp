@@ -64,6 +64,8 @@ class Discovery : public eprosima::fastdds::dds::DomainParticipantListener {
   std::vector<ParticipantEntry> participants();
   /// @brief The endpoints present now.
   std::vector<EndpointEntry> endpoints();
+  /// @brief Every endpoint discovered since the start, gone ones too (a mission may end while we listen).
+  std::vector<EndpointEntry> endpointsSeen();
   /// @brief The events since the last call.
   std::vector<DiscoveryEvent> takeEvents();
   /// @brief The participant name of a GUID prefix, or the prefix itself when unknown.
@@ -74,6 +76,7 @@ class Discovery : public eprosima::fastdds::dds::DomainParticipantListener {
   std::mutex mutex_;
   std::map<std::string, ParticipantEntry> participants_;  // by GUID prefix
   std::map<std::string, EndpointEntry> endpoints_;        // by GUID
+  std::map<std::string, EndpointEntry> seen_;             // by GUID, never erased
   std::deque<DiscoveryEvent> events_;
 };
 

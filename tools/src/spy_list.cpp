@@ -85,10 +85,17 @@ Json snapshot(Discovery& d, bool qos) {
                                  {"lease_s", p.lease_s}});
   }
   std::map<std::string, Json> topics;
+  auto add = [](Json& t, const char* key) { t[key] = t[key].get<int>() + 1; };
+  for (const auto& e : d.endpointsSeen()) {  // what came and went while the spy listened, too
+    auto& t = topics[e.topic];
+    if (t.is_null())
+      t = {{"topic", e.topic}, {"type", e.type},    {"writers", 0},
+           {"readers", 0},     {"writers_seen", 0}, {"readers_seen", 0}};
+    add(t, e.writer ? "writers_seen" : "readers_seen");
+  }
   for (const auto& e : d.endpoints()) {
     auto& t = topics[e.topic];
-    if (t.is_null()) t = {{"topic", e.topic}, {"type", e.type}, {"writers", 0}, {"readers", 0}};
-    t[e.writer ? "writers" : "readers"] = t[e.writer ? "writers" : "readers"].get<int>() + 1;
+    add(t, e.writer ? "writers" : "readers");
     if (qos) t["endpoints"].push_back(endpointJson(e, d, leases));
   }
   j["topics"] = Json::array();
