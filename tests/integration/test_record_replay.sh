@@ -23,7 +23,7 @@ wait_pid "$waiter" 120 || fail "the mission did not reach tick 100"
 kill -KILL "$killed"
 wait_pid "$launch" 200 || fail "the mission failed: $(tail -5 "$WORK/launch.log")"
 wait_pid "$recorder" 20 || fail "the recorder did not stop at the mission's end"
-grep -q "(finished, tick" "$WORK/recorder.log" || fail "the recorder did not see the mission end: $(cat "$WORK/recorder.log")"
+grep -q "(finished, tick [0-9]*)$" "$WORK/recorder.log" || fail "the recorder did not see the mission end, or lost samples: $(cat "$WORK/recorder.log")"
 
 # The recording ends with the live report, and holds every clock and each terrain tile.
 live=$(jq -cS . "$WORK/live.json")

@@ -256,7 +256,8 @@ class Recorder : public fdds::DomainParticipantListener {
   std::vector<MessageRow> queue_;        // guarded by mutex_
   std::map<std::string, json> offered_;  // guarded by mutex_
   bool qos_dirty_ = false;               // guarded by mutex_
-  std::size_t samples_ = 0, undecodable_ = 0;
+  std::size_t samples_ = 0, undecodable_ = 0, lost_ = 0;
+  std::map<std::string, std::uint64_t> last_seq_;  // writer GUID -> last sequence number
   std::optional<std::uint64_t> finished_tick_;
   std::vector<std::unique_ptr<Tap>> taps_;
   fdds::Subscriber* subscriber_ = nullptr;          // owned by the participant
@@ -281,6 +282,11 @@ void Recorder::flush() {
     if (c == codec_of_.end() || !c->second->decodes(r.data)) {  // an outsider's malformed sample: not worth replaying
       ++undecodable_;
       continue;
+    }
+    // Sequence gaps per writer: samples the recorder never got (a writer's history dropped them).
+    if (auto [it, fresh] = last_seq_.try_emplace(r.writer, r.seq); !fresh) {
+      if (r.seq > it->second + 1) lost_ += r.seq - it->second - 1;
+      it->second = std::max(it->second, r.seq);
     }
     if (r.topic_id == status_id_)
       if (const auto st = statusOf(r.data); st && st->phase() == escort::msg::FINISHED) finished_tick_ = st->tick();
@@ -314,9 +320,12 @@ int Recorder::run() {
   db_.setMetadata("ended", isoNow());
   db_.setMetadata("end_reason", why);
   db_.setMetadata("samples", std::to_string(samples_));
-  std::fprintf(stderr, "escort-spy: recorded %zu samples of %zu topics into %s (%s%s)%s\n", samples_, ids_.size(),
-               options_.file.c_str(), why, finished_tick_ ? (", tick " + std::to_string(*finished_tick_)).c_str() : "",
-               undecodable_ ? (", " + std::to_string(undecodable_) + " undecodable dropped").c_str() : "");
+  db_.setMetadata("lost", std::to_string(lost_));
+  const std::string tick = finished_tick_ ? ", tick " + std::to_string(*finished_tick_) : "";
+  const std::string bad = undecodable_ ? ", " + std::to_string(undecodable_) + " undecodable dropped" : "";
+  const std::string lost = lost_ ? ", " + std::to_string(lost_) + " lost (sequence gaps)" : "";
+  std::fprintf(stderr, "escort-spy: recorded %zu samples of %zu topics into %s (%s%s)%s%s\n", samples_, ids_.size(),
+               options_.file.c_str(), why, tick.c_str(), bad.c_str(), lost.c_str());
   return 0;
 }
 
@@ -405,8 +414,8 @@ void addRecordOptions(CLI::App& cmd, RecordOptions& o) {
       ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--keep-going", o.keep_going, "do not stop when the mission ends (final escort/status)");
   cmd.add_option("--sched", o.sched,
-                 "low: SCHED_BATCH at nice 19 (never preempts the mission, yields to it under load); idle: "
-                 "SCHED_IDLE (only CPU time nobody wants: starves on a busy machine); other: as started")
+                 "other: as started; low: SCHED_BATCH at nice 19 (never preempts the mission, but under load falls "
+                 "behind and loses samples); idle: SCHED_IDLE (starves on a busy machine)")
       ->capture_default_str()
       ->check(CLI::IsMember({"low", "idle", "other"}));
 }

@@ -29,9 +29,10 @@ struct RecordOptions {
   bool force = false;       ///< overwrite an existing file
   double duration = 0;      ///< stop after this many seconds (0: at the mission's end or a signal)
   bool keep_going = false;  ///< do not stop at the mission's end
-  /// "low": SCHED_BATCH at nice 19, so that the recorder never preempts the mission and yields to it
-  /// under load (SCHED_IDLE, "idle", starves outright on a busy machine); "other": as started
-  std::string sched = "low";
+  /// "other": as started (the default: every sample); "low": SCHED_BATCH at nice 19, never preempting
+  /// the mission, but on a busy machine it falls behind and loses what the writers' histories drop
+  /// (16 clocks); "idle": SCHED_IDLE, which starves outright on a busy machine
+  std::string sched = "other";
 };
 
 /// @brief What `play` was given.
