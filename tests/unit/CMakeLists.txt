@@ -31,3 +31,7 @@ target_compile_definitions(test_wire PRIVATE ESCORT_QOS_FILE_FOR_TESTS="${ESCORT
 escort_add_unit_test(test_validate wire/test_validate.cpp)
 target_link_libraries(test_validate PRIVATE escort::wire)
 target_include_directories(test_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/chaos)
+
+# escort-spy's recordings (tools/src/spy_record*): SQLite layout, raw CDR type.
+escort_add_unit_test(test_spy_record tools/test_spy_record.cpp)
+target_link_libraries(test_spy_record PRIVATE escort_spy_record)
