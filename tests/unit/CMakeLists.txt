@@ -41,3 +41,7 @@ target_include_directories(test_validate PRIVATE ${PROJECT_SOURCE_DIR}/tests/cha
 # escort-spy's pieces that need no participant: the --filter expressions, the map's rendering.
 escort_add_unit_test(test_tools tools/test_spy_filter.cpp tools/test_spy_map_render.cpp)
 target_link_libraries(test_tools PRIVATE escort_spy_filter)
+
+# escort-spy's recordings (tools/src/spy_record*): SQLite layout, raw CDR type.
+escort_add_unit_test(test_spy_record tools/test_spy_record.cpp)
+target_link_libraries(test_spy_record PRIVATE escort_spy_record)
