@@ -56,7 +56,7 @@ for ((m = 1; m <= MISSIONS; m++)); do
   dir=$WORK/m$m
   mkdir -p "$dir"
   seed=$((RANDOM % 100000)) n=$((3 + RANDOM % 3)) k=$((1 + RANDOM % (n - 1)))
-  # k distinct victims, each killed (KILL) or stopped for 1.5-3 s (STOP), alone or all at once.
+  # k distinct victims, each killed (KILL) or stopped for 2-3.5 s (STOP), alone or all at once.
   victims=()
   while ((${#victims[@]} < k)); do
     v=$((1 + RANDOM % n))
@@ -69,7 +69,7 @@ for ((m = 1; m <= MISSIONS; m++)); do
   for v in "${victims[@]}"; do
     if ((together)); then at=$at0; else at=$(calc "1 + $RANDOM / 32767 * $span"); fi
     if ((RANDOM % 2)); then what=KILL; else what=STOP; fi
-    plan+=("$(printf '%.2f %s %d %.2f' "$at" "$what" "$v" "$(calc "1.5 + $RANDOM / 32767 * 1.5")")")
+    plan+=("$(printf '%.2f %s %d %.2f' "$at" "$what" "$v" "$(calc "2 + $RANDOM / 32767 * 1.5")")")
   done
   mapfile -t plan < <(printf '%s\n' "${plan[@]}" | sort -n)
   domain=$((ESCORT_DOMAIN + m % 2))  # consecutive missions on different domains
