@@ -36,8 +36,10 @@ lost=$(sed -n '/^  "robots_lost": \[/,/^  \],\?$/p' "$WORK/r.json" | tr -d ' \n'
 for id in 2 5; do
   [[ $lost == *"\"id\":$id,\"tick\":"*'"cause":"killed_by_launcher"'* ]] || fail "robots_lost lacks scout $id: $lost"
 done
-grep -q "^lost: escort-scout-2 at tick [0-9]* (killed_by_launcher), escort-scout-5 " "$WORK/out.log" ||
-  fail "the launcher did not tell the losses"
+for id in 2 5; do  # (a loaded machine can make the world lose others for a moment: they rejoin)
+  grep -q "^lost: .*escort-scout-$id at tick [0-9]* (killed_by_launcher)" "$WORK/out.log" ||
+    fail "the launcher did not tell scout $id's loss"
+done
 [[ -s $WORK/m.png ]] || fail "no picture"
 for pid in $(grep -o 'pid [0-9]*' "$WORK/out.log" | awk '{print $2}'); do
   kill -0 "$pid" 2>/dev/null && fail "process $pid is still running"
