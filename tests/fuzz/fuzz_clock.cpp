@@ -35,23 +35,33 @@ struct Team {
   ConvoyBrain convoy{fuzz::fixtureMap(), fuzz::params()};
 
   void onClock(const msg::Clock& c) {
+    if (c.finished()) return;
     const auto intruders = wire::fromMsg(c.intruders());
-    if (c.finished() || !inRoster(c, kScoutId) || (last_scout != msg::HELLO_TICK && c.tick() <= last_scout)) {
-    } else {
-      last_scout = c.tick();
-      ScoutInputs in;
-      in.tick = static_cast<long>(c.tick());
-      in.terrain = &fuzz::fixtureMap().cells;
-      in.intruders = &intruders;
-      in.convoy = poseIn(c, kConvoyId).value_or(RobotState{kConvoyId, {}, Behaviour::NONE});
-      for (const auto& pose : c.poses())
-        if (pose.robot_id() != kConvoyId) in.scouts.push_back(wire::fromMsg(pose));
-      const auto out = scout.step(in);
-      if (validate(wire::toMsg(out.state, c.tick()), fuzz::limits()) != wire::Reason::OK)
-        fuzz::finding("a scout's own pose fails the validator");
-    }
-    if (c.finished() || !inRoster(c, kConvoyId) || (last_convoy != msg::HELLO_TICK && c.tick() <= last_convoy)) return;
-    last_convoy = c.tick();
+    if (fresh(c, kScoutId, last_scout)) stepScout(c, intruders);
+    if (fresh(c, kConvoyId, last_convoy)) stepConvoy(c, intruders);
+  }
+
+  // A clock the robot acts on: it is in the roster, and the tick is newer than its last one.
+  static bool fresh(const msg::Clock& c, int id, std::uint64_t& last) {
+    if (!inRoster(c, id) || (last != msg::HELLO_TICK && c.tick() <= last)) return false;
+    last = c.tick();
+    return true;
+  }
+
+  void stepScout(const msg::Clock& c, const std::vector<IntruderState>& intruders) {
+    ScoutInputs in;
+    in.tick = static_cast<long>(c.tick());
+    in.terrain = &fuzz::fixtureMap().cells;
+    in.intruders = &intruders;
+    in.convoy = poseIn(c, kConvoyId).value_or(RobotState{kConvoyId, {}, Behaviour::NONE});
+    for (const auto& pose : c.poses())
+      if (pose.robot_id() != kConvoyId) in.scouts.push_back(wire::fromMsg(pose));
+    const auto out = scout.step(in);
+    if (validate(wire::toMsg(out.state, c.tick()), fuzz::limits()) != wire::Reason::OK)
+      fuzz::finding("a scout's own pose fails the validator");
+  }
+
+  void stepConvoy(const msg::Clock& c, const std::vector<IntruderState>& intruders) {
     ConvoyInputs in;
     in.tick = static_cast<long>(c.tick());
     in.terrain = &fuzz::fixtureMap().cells;

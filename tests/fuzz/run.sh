@@ -56,7 +56,7 @@ fuzz_one() {
     return 0
   fi
   echo "fuzz_$t: FAILED; log $logs/$t.log:" >&2
-  grep -E 'ERROR|runtime error|fuzz finding|SUMMARY|deadly|out-of-memory|timeout' "$logs/$t.log" | head -20 >&2 || true
+  grep -E 'ERROR|runtime error|fuzz finding|terminate called|what\(\)|SUMMARY|out-of-memory|timeout' "$logs/$t.log" | head -20 >&2 || true
   for r in $(grep -o "Test unit written to [^ ]*" "$logs/$t.log" | awk '{print $5}'); do
     echo "fuzz_$t: reproducer $r (replay: $build/bin/fuzz_$t $r)" >&2
   done
