@@ -43,6 +43,8 @@ test-containers:
 # UndefinedBehaviorSanitizer in $(ASAN_BUILD) (slow: hours of CPU at -j1; timeouts of the process
 # tests scale by ESCORT_TIME_SCALE). fuzz: every libFuzzer target of tests/fuzz for FUZZ_TIME
 # seconds (clang, its own tree $(BUILD)/fuzz; `make test` runs them for 10 s each).
+# new_delete_type_mismatch=0: libfastrtps 2.9 itself frees an object its StatisticsWriterImpl
+# allocated with a sized delete of another size, whenever a DataWriter is deleted (not escort's).
 ASAN_BUILD ?= $(BUILD)-asan
 FUZZ_TIME ?= 60
 .PHONY: test-asan fuzz
@@ -51,7 +53,7 @@ test-asan: deps
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Asan -DCMAKE_CXX_FLAGS_ASAN="-O1 -g1" -DESCORT_SANITIZE=address,undefined \
 	  > $(ASAN_BUILD).configure.log 2>&1 || (cat $(ASAN_BUILD).configure.log; exit 1)
 	@cmake --build $(ASAN_BUILD) -j $(JOBS)
-	@cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
+	@cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/asan/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ESCORT_TIME_SCALE=$${ESCORT_TIME_SCALE:-4} \
 	  ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
