@@ -50,16 +50,16 @@ services:
     volumes: ["${ESCORT_OUT:-./out}:/out"]
   convoy:
     <<: *escort
-    command: ["escort-convoy", "--set", "mission.seed=1", "--wait", "120"]
+    command: ["escort-convoy", "--wait", "120"]
   scout1:
     <<: *escort
-    command: ["escort-scout", "--id", "1", "--set", "mission.scouts=3", "--set", "mission.seed=1", "--wait", "120"]
+    command: ["escort-scout", "--id", "1", "--wait", "120"]
   scout2:
     <<: *escort
-    command: ["escort-scout", "--id", "2", "--set", "mission.scouts=3", "--set", "mission.seed=1", "--wait", "120"]
+    command: ["escort-scout", "--id", "2", "--wait", "120"]
   scout3:
     <<: *escort
-    command: ["escort-scout", "--id", "3", "--set", "mission.scouts=3", "--set", "mission.seed=1", "--wait", "120"]
+    command: ["escort-scout", "--id", "3", "--wait", "120"]
   spy:
     <<: *escort
     profiles: [tools]
