@@ -20,6 +20,7 @@ endif()
 # The code under test, compiled here with the fuzz tree's instrumentation. An explicit subset of
 # core, app, wire and robots (what the targets' paths call), to keep the clang build short: a new
 # source those paths need shows up as a link error here.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # security.cpp: the robot-id binding the validators call
 set(src ${PROJECT_SOURCE_DIR})
 add_library(escort_fuzz_sut STATIC
   ${src}/core/src/belief_map.cpp
@@ -29,6 +30,7 @@ add_library(escort_fuzz_sut STATIC
   ${src}/core/src/data_dir.cpp
   ${src}/core/src/dstar_lite.cpp
   ${src}/core/src/fuzzy.cpp
+  ${src}/core/src/intruder_layer.cpp
   ${src}/core/src/mission_params.cpp
   ${src}/core/src/planner.cpp
   ${src}/core/src/scout.cpp
@@ -37,13 +39,15 @@ add_library(escort_fuzz_sut STATIC
   ${src}/core/app/src/config_file.cpp
   ${src}/core/app/src/map_png.cpp
   ${src}/idl/wire/src/convert.cpp
+  ${src}/idl/wire/src/mission.cpp
+  ${src}/idl/wire/src/security.cpp
   ${src}/idl/wire/src/validate.cpp
   ${src}/robots/src/report_inbox.cpp)
 target_include_directories(escort_fuzz_sut PUBLIC
   ${src}/core/include ${src}/core/app/include ${src}/idl/wire/include ${src}/robots/src)
 target_link_libraries(escort_fuzz_sut
   PUBLIC escort_options escort_idl_types Eigen3::Eigen fastrtps fastcdr
-  PRIVATE escort::opencv_imgcodecs escort::fuzzylite yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE escort::opencv_imgcodecs escort::fuzzylite yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto)
 
 foreach(target ${ESCORT_FUZZ_TARGETS})
   add_executable(fuzz_${target} fuzz_${target}.cpp)
