@@ -80,11 +80,11 @@ echo "scout killed on its host: dropped, goal reached"
 # The first mission again with DDS Security on (issue 17): every host its identities, same report.
 "$BIN/escort-pki" init "$WORK/keys" --scouts 3 >/dev/null || fail "escort-pki"
 export ESCORT_DOMAIN=$((ESCORT_DOMAIN + 1)) ESCORT_SECURITY=$WORK/keys
-start sworld ip netns exec "$tag-world" "$BIN/escort-world" --seed 3 --scouts 3 --report "$WORK/secure.json" --wait 60
+start sworld ip netns exec "$tag-world" "$BIN/escort-world" "${MISSION[@]}" --report "$WORK/secure.json" --wait 60
 sworld=${PIDS[-1]}
-start sconvoy ip netns exec "$tag-convoy" "$BIN/escort-convoy" --set mission.seed=3 --wait 60
+start sconvoy ip netns exec "$tag-convoy" "$BIN/escort-convoy" --wait 60
 for id in 1 2 3; do
-  start "sscout$id" ip netns exec "$tag-scouts" "$BIN/escort-scout" --id "$id" --set mission.scouts=3 --set mission.seed=3 --wait 60
+  start "sscout$id" ip netns exec "$tag-scouts" "$BIN/escort-scout" --id "$id" --wait 60
 done
 rc=0; wait_pid "$sworld" 300 || rc=$?
 ((rc == 0)) || fail "the secure escort-world exited $rc"

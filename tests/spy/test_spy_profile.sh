@@ -14,5 +14,7 @@ grep -q '"escort-world"' "$WORK/plain.json" && fail "a plain spy discovered the 
 for pid in "$WORLD" "$CONVOY" "${SCOUT[1]}"; do
   grep -q "\"pid\": $pid," "$WORK/super.json" || fail "the super client did not list pid $pid: $(cat "$WORK/super.json")"
 done
-(($(grep -c '"topic": "escort/' "$WORK/super.json") == 9)) || fail "not every topic: $(cat "$WORK/super.json")"
+for t in clock terrain intruders pose report team plan params status mission belief belief_record; do
+  grep -q "\"topic\": \"escort/$t\"" "$WORK/super.json" || fail "the super client did not list escort/$t: $(cat "$WORK/super.json")"
+done
 echo "ok"
