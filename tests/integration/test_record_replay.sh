@@ -33,7 +33,7 @@ from_file=$("$BIN/escort-spy" echo escort/status --from "$WORK/mission.db" --jso
 ticks=$(jq .ticks "$WORK/live.json")
 clocks=$("$BIN/escort-spy" echo clock --from "$WORK/mission.db" --json | wc -l)
 ((clocks == ticks + 1)) || fail "$clocks clocks recorded for a mission of $ticks ticks (+ the final one)"
-tiles=$("$BIN/escort-spy" echo terrain --from "$WORK/mission.db" --json | head -n 1 | jq .tile_count)
+tiles=$("$BIN/escort-spy" echo terrain --from "$WORK/mission.db" --json --count 1 | jq .tile_count)  # not head: SIGPIPE under pipefail
 ntiles=$("$BIN/escort-spy" echo terrain --from "$WORK/mission.db" --json | wc -l)
 ((ntiles == tiles)) || fail "$ntiles terrain tiles recorded of $tiles"
 reports=$("$BIN/escort-spy" echo report --from "$WORK/mission.db" --json --count 5 | wc -l)
