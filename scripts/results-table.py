@@ -40,10 +40,10 @@ def main(argv):
             out = []
             for v in values:
                 r = cells.get((v, t))
-                if not r:
-                    out.append("")
+                if not r or not r["mean"]:  # e.g. contacts per scout without scouts
+                    out.append("–")
                     continue
-                mean, se = float(r["mean"]), float(r["se"])
+                mean, se = float(r["mean"]), float(r["se"] or 0)
                 d = 2 if abs(mean) < 10 else 1  # small counts keep two decimals
                 out.append(f"{mean:.{d}f} ± {se:.{d}f}")
             print(f"| {t} | " + " | ".join(out) + " |")

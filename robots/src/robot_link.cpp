@@ -138,8 +138,9 @@ std::optional<std::string> RobotLink::outcome(double max_s) {
   return found;
 }
 
-void RobotLink::printRejections() const {
+void RobotLink::printRejections() {
   if (rejections_.total() == 0) return;
+  publishRejections();  // the last counts, for the world's report
   std::string counts;
   for (const auto& [topic, reasons] : rejections_.snapshot())
     for (const auto& [reason, n] : reasons)
@@ -163,6 +164,32 @@ void RobotLink::keepAlive() {
   }
 }
 
+void RobotLink::publishRejections() {
+  const long total = rejections_.total();
+  if (total == rejections_sent_) return;
+  const auto now = SteadyClock::now();
+  if (rejections_w_ && now - rejections_at_ < wire::timing::kKeepAlive) return;  // a flood: 4 a second
+  rejections_at_ = now;
+  auto& p = *participant_;
+  if (!rejections_w_)  // only a robot that refused something pays for the endpoint
+    rejections_w_ = p.writer(p.topic<msg::RobotRejectionsPubSubType>(wire::topic::kRejections));
+  msg::RobotRejections m;
+  m.robot_id(id_);
+  for (const auto& [topic, reasons] : rejections_.snapshot())
+    for (const auto& [reason, n] : reasons) {
+      if (m.rejected().size() >= 32) break;  // the IDL bound
+      msg::Rejection r;
+      r.topic(topic.substr(0, 32));
+      r.reason(reason.substr(0, 32));
+      r.count(static_cast<unsigned long long>(n));
+      m.rejected().push_back(std::move(r));
+    }
+  if (rejections_w_->write(&m))
+    rejections_sent_ = total;
+  else
+    wire::okOrWarn(ReturnCode_t::RETCODE_ERROR, "write on escort/rejections");
+}
+
 void RobotLink::drainMission() {
   wire::takeEach<msg::MissionConfig>(
       mission_r_,
@@ -180,6 +207,7 @@ void RobotLink::drainMission() {
 
 void RobotLink::checkWorld() {
   if (mission_digest_ != 0) drainMission();
+  publishRejections();
   fdds::SubscriptionMatchedStatus st;
   wire::check(clock_r_->get_subscription_matched_status(st), "reading the matched status of escort/clock");
   const auto now = SteadyClock::now();

@@ -81,7 +81,7 @@ class RobotLink {
   /// the robot joined within @p max_s; none when the world was stopped (no final status).
   std::optional<std::string> outcome(double max_s);
   /// @brief Prints the rejection counts, if any (at exit).
-  void printRejections() const;
+  void printRejections();
   /// @brief From now on, every clock sample is handed to @p handler as it arrives, in Fast DDS's
   /// receive thread (the samples already there first, in this thread): acting there saves a thread
   /// hand-off per tick. The handler runs under lock() and must not block; what it throws is rethrown
@@ -120,6 +120,11 @@ class RobotLink {
   /// old: the MANUAL_BY_TOPIC liveliness and the DEADLINE of the pose topic, and the robot's pose for
   /// monitors and for a world that starts late. @throws Error when the write or the assertion fails.
   void keepAlive();
+  /// @brief Writes this robot's rejection counts on escort/rejections when they changed since the
+  /// last write, at most every kKeepAlive (the writer is created on the first rejection). Main
+  /// thread only, never under lock(): creating a writer waits for Fast DDS threads that may be
+  /// waiting for that lock in a listener.
+  void publishRejections();
   /// @brief @throws WorldLost when the world has gone, or sent no valid clock for clock_timeout_s
   /// once a first clock (valid or not) came. Never call it under lock(): it reads the clock reader's
   /// status, whose lock Fast DDS holds while the clock handler runs. @throws Error when that status
@@ -174,6 +179,9 @@ class RobotLink {
   std::unique_ptr<wire::Participant> participant_;  // after the listener: deleted before it
   eprosima::fastdds::dds::DataReader *terrain_r_ = nullptr, *clock_r_ = nullptr, *mission_r_ = nullptr;
   eprosima::fastdds::dds::DataWriter *pose_w_ = nullptr, *report_w_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* rejections_w_ = nullptr;
+  long rejections_sent_ = 0;  // rejections_.total() when last written
+  std::chrono::steady_clock::time_point rejections_at_;
   msg::RobotPose last_pose_;  // the latest hello or tick pose, rewritten by keepAlive()
   bool have_pose_ = false;
   std::uint64_t report_seq_ = 0;

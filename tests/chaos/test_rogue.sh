@@ -2,7 +2,7 @@
 # test_rogue (issue 14): for every attack of escort-rogue, the lockstep mission with the attacker on
 # its domain must end as the one without it: every process exits with its usual code (0), and the
 # report is the same, trajectory digest included (the `rejected` counters apart, which must then
-# name the attack). Each attack runs on its own domain, ESCORT_DOMAIN + 1 + its index; the missions
+# name the attack: the world's own, and the robots' as "TOPIC@ROBOT", e.g. "escort/clock@scout-2"). Each attack runs on its own domain, ESCORT_DOMAIN + 1 + its index; the missions
 # run one at a time. ESCORT_ROGUE_ATTACKS="a b" runs only those; ESCORT_ROGUE_TIMEOUT bounds each mission.
 source "$(dirname "$0")/../integration/lib.sh"
 
@@ -76,10 +76,9 @@ for i in "${!ATTACKS[@]}"; do
     problems+=("no report")
   elif ! diff -q <(without_rejected "$WORK/base.json") <(without_rejected "$WORK/$attack.json") >/dev/null; then
     problems+=("report differs: $(grep -h '"outcome"\|"ticks"' "$WORK/$attack.json" | tr -d ' \n' | sed 's/,$//')")
-  elif ! rejected "$WORK/$attack.json" | grep -qE ': [1-9][0-9]*' &&
-    ! grep -qh '^escort-[a-z0-9-]*: rejected samples: ' "$WORK/$attack.logs"/*.log 2>/dev/null; then
-    # The world's rejections are in the report; the robots' in their exit summaries (logs).
-    problems+=("no rejection counted")
+  elif ! rejected "$WORK/$attack.json" | grep -qE ': [1-9][0-9]*'; then
+    # Every process's rejections reach the report: the world's own, the robots' as TOPIC@ROBOT.
+    problems+=("no rejection in the report")
   fi
   if ((${#problems[@]})); then
     result[$attack]=$(IFS='|'; echo "${problems[*]}")
@@ -88,6 +87,7 @@ for i in "${!ATTACKS[@]}"; do
     result[$attack]="ok"
   fi
   echo "$attack: ${result[$attack]}"
+  jq -c '.rejected // {}' "$WORK/$attack.json" 2>/dev/null | sed 's/^/    rejected: /' || true
   grep -h "escort-rogue:" "$WORK/rogue-$attack.log" | sed 's/^/    /'
 done
 

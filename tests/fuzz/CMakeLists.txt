@@ -4,7 +4,8 @@
 #    build/fuzz): builds fuzz_<target> from only the sources those paths run;
 #  - in the main tree: registers test_fuzz, which runs run.sh (builds that tree, fuzzes each target
 #    for ESCORT_FUZZ_CI_TIME seconds over its seeds).
-set(ESCORT_FUZZ_TARGETS pose clock intruders terrain report team plan params status config map_png)
+set(ESCORT_FUZZ_TARGETS pose clock intruders terrain report team plan params status mission belief rejections
+  config map_png)
 
 if(NOT ESCORT_FUZZ)
   if(NOT ESCORT_SANITIZE)  # the sanitizer suite (make test-asan) fuzzes nothing itself
@@ -57,6 +58,7 @@ endforeach()
 
 find_package(ZLIB REQUIRED)  # the map target's mutator keeps PNG chunks' CRCs right
 target_link_libraries(fuzz_map_png PRIVATE ZLIB::ZLIB)
+target_link_libraries(fuzz_rejections PRIVATE nlohmann_json::nlohmann_json)
 
 # The seed corpora's generator (run.sh --seeds writes tests/fuzz/corpus/).
 add_executable(fuzz_make_seeds make_seeds.cpp)

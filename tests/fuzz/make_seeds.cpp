@@ -5,11 +5,13 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "escort/app/map_png.hpp"
 #include "escort/core/scout.hpp"
 #include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/convert.hpp"
+#include "escort/wire/mission.hpp"
 #include "fuzz_common.hpp"
 
 using namespace escort;
@@ -175,6 +177,31 @@ void planAndParams() {
   save("status", "finished", cdr<msg::StatusPubSubType>(st));
 }
 
+void missionBeliefRejections() {
+  save("mission", "defaults", cdr<msg::MissionConfigPubSubType>(wire::toMissionMsg(Config())));
+  const auto& map = fuzz::fixtureMap();
+  BeliefMap belief(fuzz::kWidth, fuzz::kHeight, fuzz::params().belief);
+  std::vector<std::uint32_t> cells;
+  std::vector<std::uint8_t> values;
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < fuzz::kWidth; ++x) {
+      cells.push_back(static_cast<std::uint32_t>(y * fuzz::kWidth + x));
+      values.push_back(map.cells(x, y));
+    }
+  belief.applyPatch(cells, values);
+  save("belief", "one_tile", frame({cdr<msg::BeliefTilePubSubType>(wire::toBeliefTile(belief, 0, 7))}));
+  msg::RobotRejections rj;
+  rj.robot_id(2);
+  for (const auto& [topic, reason, n] : {std::tuple{"escort/clock", "wrong_writer", 3}, {"escort/team", "non_finite", 1}}) {
+    msg::Rejection r;
+    r.topic(topic);
+    r.reason(reason);
+    r.count(n);
+    rj.rejected().push_back(r);
+  }
+  save("rejections", "two", cdr<msg::RobotRejectionsPubSubType>(rj));
+}
+
 void configs(const fs::path& source) {
   std::ifstream in(source / "config" / "default.yaml");
   std::stringstream yaml;
@@ -199,6 +226,7 @@ int main(int argc, char** argv) {
   terrain();
   reports();
   planAndParams();
+  missionBeliefRejections();
   configs(argv[2]);
   return 0;
 }

@@ -266,6 +266,7 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   if (report_r_)
     wire::check(report_r_->set_listener(&watch_, fdds::StatusMask::data_available()), "set_listener on escort/report");
   belief_ = std::make_unique<BeliefRecord>(p);
+  robot_rejections_ = std::make_unique<RobotRejections>(p);
   pose_r_ = p.reader(p.topic<msg::RobotPosePubSubType>(wire::topic::kPose), &watch_,
                      fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
 }
@@ -380,8 +381,8 @@ void WorldApp::publishClock(std::uint64_t tick, bool finished) {
 }
 
 void WorldApp::fillRejected(msg::Status& s) const {
-  if (watch_.rejections().total() == 0) return;  // the common case: no snapshot to build
-  for (const auto& [topic, reasons] : watch_.rejections().snapshot())
+  const auto all = robot_rejections_->merged(watch_.rejections().snapshot());
+  for (const auto& [topic, reasons] : all)
     for (const auto& [reason, count] : reasons) {
       if (s.rejected().size() >= kMaxRejectionEntries) return;
       msg::Rejection r;
@@ -485,7 +486,8 @@ void WorldApp::startTick() {
 
 void WorldApp::finishMission() {
   app::ReportExtras extras;
-  extras.rejected = watch_.rejections().snapshot();
+  robot_rejections_->drain(watch_, limits_);
+  extras.rejected = robot_rejections_->merged(watch_.rejections().snapshot());
   dropDead();                                     // the causes seen since the last tick
   for (std::size_t i = 0; i < lost_.size(); ++i)  // missed_tick: no death seen, alive but late
     if (lost_[i].cause.empty()) lost_[i].cause = unknown_cause_[i];
@@ -554,6 +556,7 @@ bool WorldApp::finishTick(std::uint64_t k, const std::map<int, RobotState>& got)
                                                 : k == 0 || now - last_status_ >= 100ms;
   if (outcome != Outcome::RUNNING || status_due) {
     belief_->drain(watch_, limits_);  // the convoy writes changed tiles every half second
+    robot_rejections_->drain(watch_, limits_);
     publishStatus(k, outcome == Outcome::RUNNING ? msg::RUNNING : msg::FINISHED);
     last_status_ = now;
   }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "belief_record.hpp"
+#include "robot_rejections.hpp"
 #include "escort/app/report.hpp"
 #include "escort/core/config.hpp"
 #include "escort/core/world.hpp"
@@ -81,6 +82,8 @@ class PoseInbox : public wire::PeerWatch {
   /// @brief Counts a rejected sample of @p topic; logs it the first time for this writer and reason.
   void reject(const std::string& topic, wire::Reason reason, const eprosima::fastrtps::rtps::GUID_t& writer);
   const wire::Rejections& rejections() const { return rejections_; }
+  /// @brief The participant holding @p robot_id (the one that announced it first, while alive).
+  std::optional<eprosima::fastrtps::rtps::GuidPrefix_t> holder(int robot_id) const { return ids_.holder(robot_id); }
   /// @brief Why robot @p id was last found dead ("lease_expired": its pose writer's liveliness or
   /// its participant's lease; "clean_exit": its participant said goodbye), and forgets it.
   std::string takeCause(int id);
@@ -189,6 +192,7 @@ class WorldApp {
   PoseInbox watch_;
   std::unique_ptr<wire::Participant> participant_;
   std::unique_ptr<BeliefRecord> belief_;  // after the participant: gone before it
+  std::unique_ptr<RobotRejections> robot_rejections_;  // the same
   eprosima::fastdds::dds::DataWriter *clock_w_ = nullptr, *terrain_w_ = nullptr, *intruders_w_ = nullptr,
                                      *status_w_ = nullptr, *mission_w_ = nullptr;
   eprosima::fastdds::dds::DataReader *pose_r_ = nullptr, *team_r_ = nullptr, *report_r_ = nullptr, *plan_r_ = nullptr;

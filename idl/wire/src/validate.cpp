@@ -319,6 +319,23 @@ Reason validate(const msg::BeliefTile& m, const Limits& l) {
   return Reason::OK;
 }
 
+Reason validate(const msg::RobotRejections& m, const Limits& l) {
+  if (m.robot_id() < 0 || m.robot_id() > l.max_robot_id) return Reason::BAD_ID;
+  if (m.rejected().size() > 32) return Reason::BAD_LENGTH;  // the IDL bound
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const auto& e : m.rejected()) {
+    const std::string topic = e.topic().to_string(), reason = e.reason().to_string();
+    const bool topic_ok = topic.rfind("escort/", 0) == 0 && topic.size() > 7 &&
+                          std::all_of(topic.begin(), topic.end(), [](char c) { return (c >= 'a' && c <= 'z') || c == '_' || c == '/'; });
+    bool reason_ok = false;
+    for (int r = static_cast<int>(Reason::NON_FINITE); r <= static_cast<int>(Reason::BAD_KEY); ++r)
+      reason_ok = reason_ok || reason == toString(static_cast<Reason>(r));
+    if (!topic_ok || !reason_ok || !seen.insert({topic, reason}).second) return Reason::BAD_KEY;
+    if (e.count() < 1 || e.count() > (std::uint64_t{1} << 53)) return Reason::BAD_VALUE;  // exact in a double (JSON)
+  }
+  return Reason::OK;
+}
+
 void TickWindow::advance(std::uint64_t tick) {
   if (!now_ || tick > *now_) now_ = tick;
 }

@@ -708,3 +708,31 @@ TEST(Validate, boundsTheConvoysPatchCountsAndKeepsThemMonotone) {
   r.seq(9);
   EXPECT_EQ(wire::validate(r, l), Reason::OK);
 }
+
+TEST(Validate, robotRejectionsNameAnEscortTopicAndAReasonOnceWithASaneCount) {
+  msg::RobotRejections m;
+  m.robot_id(3);
+  msg::Rejection r;
+  r.topic("escort/clock");
+  r.reason("wrong_writer");
+  r.count(2);
+  m.rejected().push_back(r);
+  ASSERT_EQ(wire::validate(m, limits()), Reason::OK);
+  auto bad = m;
+  bad.robot_id(-1);
+  EXPECT_EQ(wire::validate(bad, limits()), Reason::BAD_ID);
+  bad = m;
+  bad.rejected().push_back(r);  // the same pair twice
+  EXPECT_EQ(wire::validate(bad, limits()), Reason::BAD_KEY);
+  bad = m;
+  bad.rejected()[0].topic("other/clock");
+  EXPECT_EQ(wire::validate(bad, limits()), Reason::BAD_KEY);
+  bad = m;
+  bad.rejected()[0].reason("ok");  // OK is never a rejection
+  EXPECT_EQ(wire::validate(bad, limits()), Reason::BAD_KEY);
+  bad = m;
+  bad.rejected()[0].count(0);
+  EXPECT_EQ(wire::validate(bad, limits()), Reason::BAD_VALUE);
+  bad.rejected()[0].count(~0ull);  // not a number a JSON report keeps
+  EXPECT_EQ(wire::validate(bad, limits()), Reason::BAD_VALUE);
+}

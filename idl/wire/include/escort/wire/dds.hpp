@@ -39,6 +39,7 @@ inline constexpr const char* kStatus = "escort/status";
 inline constexpr const char* kMission = "escort/mission";             ///< world -> robots: the configuration
 inline constexpr const char* kBelief = "escort/belief";               ///< convoy -> world: its fused map
 inline constexpr const char* kBeliefRecord = "escort/belief_record";  ///< world -> convoy: the record of it
+inline constexpr const char* kRejections = "escort/rejections";      ///< robots -> world: what each refused
 }  // namespace topic
 
 /// @brief Largest DDS domain id escort accepts (the RTPS port mapping's limit is 232).

@@ -103,6 +103,9 @@ Reason validate(const msg::MissionConfig& m, Config* out = nullptr);
 /// rectangle checked like a terrain tile's (64-bit, aligned, numbered row-major), width * height
 /// known flags (0 or 1) and values, a tick up to max_tick, tiles_known up to the map's tile count.
 Reason validate(const msg::BeliefTile& m, const Limits& l);
+/// @brief escort/rejections: a robot id up to max_robot_id, at most 32 entries, each an escort/
+/// topic name and a Reason's name (toString) once, with a count from 1 to 2^53.
+Reason validate(const msg::RobotRejections& m, const Limits& l);
 /// @}
 
 /// @brief Ticks accepted around a clock: [now - behind, now + ahead]. Before the first advance()
