@@ -2,8 +2,9 @@
 add_executable(escort-map src/escort_map.cpp)
 target_link_libraries(escort-map PRIVATE escort::app)
 
-# The tools' DDS adapter (IDL <-> JSON), shared by escort-spy and the other DDS tools.
-add_library(escort_tools_convert STATIC src/convert.cpp)
+# The tools' DDS adapter (IDL <-> JSON) and the one table of topics (topic_table.hpp) that
+# escort-spy's commands and its recorder share.
+add_library(escort_tools_convert STATIC src/convert.cpp src/topic_table.cpp)
 target_include_directories(escort_tools_convert PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(escort_tools_convert PUBLIC escort::wire nlohmann_json::nlohmann_json)
 

@@ -43,5 +43,7 @@ escort_add_unit_test(test_tools tools/test_spy_filter.cpp tools/test_spy_map_ren
 target_link_libraries(test_tools PRIVATE escort_spy_filter)
 
 # escort-spy's recordings (tools/src/spy_record*): SQLite layout, raw CDR type.
-escort_add_unit_test(test_spy_record tools/test_spy_record.cpp)
+# The one table of topics (tools/src/topic_table.hpp) against escort::wire::topic, the IDL, the QoS file.
+escort_add_unit_test(test_spy_record tools/test_spy_record.cpp tools/test_topic_table.cpp)
 target_link_libraries(test_spy_record PRIVATE escort_spy_record)
+target_compile_definitions(test_spy_record PRIVATE ESCORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

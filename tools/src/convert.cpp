@@ -100,4 +100,23 @@ nlohmann::ordered_json toJson(const msg::Status& m) {
   return j;
 }
 
+nlohmann::ordered_json toJson(const msg::MissionConfig& m) {
+  nlohmann::ordered_json j{{"digest", m.digest()}, {"entries", m.entries().size()}};
+  auto& config = j["config"] = nlohmann::ordered_json::object();
+  for (const auto& e : m.entries()) {
+    const std::string text = e.value().to_string();
+    auto v = nlohmann::ordered_json::parse(text, nullptr, false);
+    config[e.key().to_string()] = (v.is_number() || v.is_boolean()) ? v : nlohmann::ordered_json(text);
+  }
+  return j;
+}
+nlohmann::ordered_json toJson(const msg::BeliefTile& m) {
+  std::size_t known = 0;
+  for (const auto k : m.known()) known += k != 0;
+  return {{"tile_id", m.tile_id()}, {"tick", m.tick()},         {"map_width", m.map_width()},
+          {"map_height", m.map_height()}, {"x0", m.x0()},        {"y0", m.y0()},
+          {"width", m.width()},           {"height", m.height()}, {"tiles_known", m.tiles_known()},
+          {"cells", m.known().size()},    {"known_cells", known}};
+}
+
 }  // namespace escort::tools

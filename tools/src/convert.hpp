@@ -16,5 +16,8 @@ nlohmann::ordered_json toJson(const msg::Report& m);  ///< header, cell count an
 nlohmann::ordered_json toJson(const msg::Plan& m);    ///< header, length and first waypoints
 nlohmann::ordered_json toJson(const msg::Params& m);
 nlohmann::ordered_json toJson(const msg::Status& m);
+/// the digest and every key with its value (a number or boolean when the text is one)
+nlohmann::ordered_json toJson(const msg::MissionConfig& m);
+nlohmann::ordered_json toJson(const msg::BeliefTile& m);  ///< header and the known-cell count
 
 }  // namespace escort::tools

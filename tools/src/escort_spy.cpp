@@ -27,6 +27,7 @@
 #include "spy_rate.hpp"
 #include "spy_robots.hpp"
 #include "spy_record_hook.hpp"
+#include "topic_table.hpp"
 
 namespace spy = escort::tools::spy;
 namespace fdds = eprosima::fastdds::dds;
@@ -83,10 +84,10 @@ const spy::Command kCommands[] = {
 
 int main(int argc, char** argv) {
   return escort::app::runMain("escort-spy", [&] {
-    CLI::App app{
-        "escort-spy: watch a live escort mission (it never writes to a mission topic).\nTopics: clock terrain "
-        "intruders pose report team plan params status (the escort/ prefix is optional).\nEnvironment: "
-        "ESCORT_DOMAIN, ESCORT_TRANSPORT (udp: no shared memory), ROS_DISCOVERY_SERVER."};
+    CLI::App app{"escort-spy: watch a live escort mission (it never writes to a mission topic).\nTopics: " +
+                 escort::tools::topicShortNames() +
+                 " (the escort/ prefix is optional).\nEnvironment: ESCORT_DOMAIN, ESCORT_TRANSPORT (udp: no shared "
+                 "memory), ROS_DISCOVERY_SERVER."};
     app.require_subcommand(1);
     std::optional<int> domain;
     spy::Globals g;

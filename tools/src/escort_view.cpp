@@ -1,10 +1,13 @@
 // escort-view: a window that joins a running mission over DDS (read-only) and draws it live: the
 // true map from the terrain tiles, the convoy, scouts and intruders with their ranges, the path
 // driven and the plan, the status line. Keys: k known-map overlay, d danger layer, s snapshot, q quit.
-// Headless: escort-view --png FILE --at-tick N writes the picture once escort/status reaches tick N.
+// Headless: escort-view --png FILE --at-tick N writes the picture once escort/status reaches tick N
+// (--keys "k d s" first applies those keys, as the window would). The ranges and the danger model
+// are the mission's own (escort/mission), whatever this host's configuration says.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
@@ -34,6 +37,7 @@ struct ViewOptions {
   int scale = 1;
   bool known = false, danger = false;
   std::string snapshot_dir = ".";
+  std::string keys;  // headless: keys applied before the picture
   escort::app::ConfigOptions config;
 };
 
@@ -49,6 +53,7 @@ class ViewApp {
     report_ = participant_.reader(participant_.topic<m::ReportPubSubType>(t::kReport));
     plan_ = participant_.reader(participant_.topic<m::PlanPubSubType>(t::kPlan));
     status_ = participant_.reader(participant_.topic<m::StatusPubSubType>(t::kStatus));
+    mission_ = participant_.reader(participant_.topic<m::MissionConfigPubSubType>(t::kMission));
     draw_.params = params;
     draw_.scale = o.scale;
     draw_.known_overlay = o.known;
@@ -68,6 +73,21 @@ class ViewApp {
     take<m::Report>(report_, t::kReport, [this](const auto& s, const auto& g) { state_.onReport(s, g); });
     take<m::Plan>(plan_, t::kPlan, [this](const auto& s, const auto& g) { state_.onPlan(s, g); });
     take<m::Status>(status_, t::kStatus, [this](const auto& s, const auto& g) { state_.onStatus(s, g); });
+    take<m::MissionConfig>(mission_, t::kMission, [this](const auto& s, const auto& g) { state_.onMission(s, g); });
+    if (const auto* m = state_.mission()) draw_.params = *m;
+  }
+
+  // The ranges drawn and where they come from, once per change.
+  void tellRanges() {
+    const bool from_mission = state_.mission() != nullptr;
+    const auto& p = draw_.params;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "escort-view: sensor ranges convoy.r_convoy %g, scout.r_scout %g (%s)\n",
+                  p.r_convoy, p.r_scout,
+                  from_mission ? "escort/mission" : "no escort/mission: this host's configuration");
+    if (buf == told_ranges_) return;
+    told_ranges_ = buf;
+    std::fputs(buf, stdout);
   }
 
   template <class T, class Use>
@@ -83,12 +103,15 @@ class ViewApp {
   }
   void printRejected() const;
   bool handleKey(int key, const cv::Mat& frame);
+  std::string snapshotFile() const;
 
   ViewOptions options_;
   view::DrawOptions draw_;
   view::ViewState state_;
   escort::wire::Participant participant_;
-  fdds::DataReader *terrain_ = nullptr, *clock_ = nullptr, *report_ = nullptr, *plan_ = nullptr, *status_ = nullptr;
+  fdds::DataReader *terrain_ = nullptr, *clock_ = nullptr, *report_ = nullptr, *plan_ = nullptr, *status_ = nullptr,
+                   *mission_ = nullptr;
+  std::string told_ranges_;
 };
 
 void ViewApp::printRejected() const {
@@ -100,11 +123,22 @@ void ViewApp::printRejected() const {
 int ViewApp::runHeadless() {
   draw_.convoy_at_status = true;  // the picture of the status's tick, wherever the clock is by now
   const auto until = SteadyClock::now() + std::chrono::duration<double>(options_.timeout);
+  std::optional<SteadyClock::time_point> map_at;
   while (!escort::wire::stopRequested() && SteadyClock::now() < until) {
     drain();
     const auto& st = state_.status();
-    if (st && static_cast<long long>(st->tick) >= *options_.at_tick && state_.map()) {
-      saveFrame(view::drawFrame(state_, draw_), options_.png);
+    if (state_.map() && !map_at) map_at = SteadyClock::now();
+    // escort/mission is transient local like the terrain: a recording made without it gets 2 s.
+    const bool ranges = state_.mission() || (map_at && SteadyClock::now() - *map_at > std::chrono::seconds(2));
+    if (st && static_cast<long long>(st->tick) >= *options_.at_tick && state_.map() && ranges) {
+      tellRanges();
+      cv::Mat frame = view::drawFrame(state_, draw_);
+      for (const char key : options_.keys) {
+        if (key == ' ') continue;
+        handleKey(key, frame);
+        frame = view::drawFrame(state_, draw_);
+      }
+      saveFrame(frame, options_.png);
       std::printf("escort-view: wrote %s at tick %llu, convoy (%.2f, %.2f)\n", options_.png.c_str(),
                   static_cast<unsigned long long>(st->tick), st->convoy_x, st->convoy_y);
       printRejected();
@@ -133,8 +167,7 @@ bool ViewApp::handleKey(int key, const cv::Mat& frame) {
       draw_.danger = !draw_.danger;
       break;
     case 's': {
-      const auto tick = state_.status() ? state_.status()->tick : 0;
-      const std::string file = options_.snapshot_dir + "/escort-view-" + std::to_string(tick) + ".png";
+      const std::string file = snapshotFile();
       saveFrame(frame, file);
       std::printf("escort-view: snapshot %s\n", file.c_str());
       std::fflush(stdout);
@@ -144,6 +177,15 @@ bool ViewApp::handleKey(int key, const cv::Mat& frame) {
       break;
   }
   return true;
+}
+
+// escort-view-TICK.png in --snapshot-dir; escort-view-TICK-2.png, -3, ... for more of the same tick.
+std::string ViewApp::snapshotFile() const {
+  const auto tick = std::to_string(state_.status() ? state_.status()->tick : 0);
+  const std::string base = options_.snapshot_dir + "/escort-view-" + tick;
+  std::string file = base + ".png";
+  for (int n = 2; std::filesystem::exists(file); ++n) file = base + "-" + std::to_string(n) + ".png";
+  return file;
 }
 
 int ViewApp::runWindow() {
@@ -162,6 +204,7 @@ int ViewApp::runWindow() {
       cv::imshow(kWindow, frame);
       drawn = SteadyClock::now();
       redraw = false;
+      if (state_.map()) tellRanges();
       if (state_.map() && !told_layout) {
         std::printf("escort-view: window %dx%d, map %dx%d cells at (0, %d), %d px per cell\n", frame.cols, frame.rows,
                     state_.map()->width(), state_.map()->height(), view::kBarHeight, draw_.scale);
@@ -194,7 +237,8 @@ int main(int argc, char** argv) {
         "scouts (green) with their sensor ranges, intruders (red), the path driven, the plan, the status.\n"
         "Keys: k known-map overlay, d danger layer, s PNG snapshot, q quit.\n"
         "Headless: --png FILE --at-tick N writes the picture once escort/status reaches tick N (exit 1 if the\n"
-        "mission ends first). Pass the mission's --config/--set for its sensor ranges."};
+        "mission ends first); --keys \"k d s\" applies those keys first. The sensor ranges and the danger model\n"
+        "are the mission's (escort/mission); --config/--set only stand in for a recording made without it."};
     ViewOptions o;
     app.add_option("--domain", o.domain, "DDS domain id (default: $ESCORT_DOMAIN, else 0)");
     app.add_option("--png", o.png, "headless: write the picture to this PNG file (with --at-tick)");
@@ -206,9 +250,14 @@ int main(int argc, char** argv) {
     app.add_flag("--known", o.known, "start with the known-map overlay on (key k)");
     app.add_flag("--danger", o.danger, "start with the danger layer on (key d)");
     app.add_option("--snapshot-dir", o.snapshot_dir, "where key s writes its PNG")->capture_default_str();
+    app.add_option("--keys", o.keys, "headless: keys applied in order before the picture (k, d, s; spaces ignored)")
+        ->check([](const std::string& k) {
+          return k.find_first_not_of("kds ") == std::string::npos ? std::string() : "keys are k, d, s and spaces";
+        });
     escort::app::addConfigOptions(app, o.config);
     if (auto code = escort::app::parseArgs(app, argc, argv)) return *code;
     if (o.png.empty() != !o.at_tick) throw escort::UsageError("--png FILE and --at-tick N go together");
+    if (!o.keys.empty() && o.png.empty()) throw escort::UsageError("--keys is for the headless --png FILE --at-tick N");
     const auto params = escort::missionParams(o.config.load());
     escort::wire::installStopSignals();
     ViewApp viewer(escort::wire::resolveDomain(o.domain), o, params);

@@ -9,6 +9,7 @@
 #include "escort/core/error.hpp"
 #include "spy_filter.hpp"
 #include "spy_topics.hpp"
+#include "topic_table.hpp"
 
 namespace escort::tools::spy {
 
@@ -175,7 +176,7 @@ int runEcho(const EchoCommandOptions& o, const Globals& g) {
 
 Run setupEcho(CLI::App& cmd) {
   auto o = std::make_shared<EchoCommandOptions>();
-  cmd.add_option("topic", o->topic, "topic to read: clock terrain intruders pose report team plan params status")
+  cmd.add_option("topic", o->topic, "topic to read: " + topicShortNames())
       ->required();
   cmd.add_option("-n,--count", o->count, "stop after this many printed samples (0: never)")->capture_default_str();
   cmd.add_option("--timeout", o->timeout, "give up after this many seconds; exit 1 if nothing came (0: never)");

@@ -114,10 +114,10 @@ void printHuman(const Json& j) {
   for (const auto& p : j["participants"])
     std::cout << "  " << pad(p["name"], 20) << pad(p["host"], 16) << pad(std::to_string(p["pid"].get<long>()), 8)
               << pad(p["user"], 10) << p["guid_prefix"].get<std::string>() << "\n";
-  std::cout << "TOPICS (" << j["topics"].size() << ")\n  " << pad("TOPIC", 18) << pad("TYPE", 26) << pad("WRITERS", 8)
+  std::cout << "TOPICS (" << j["topics"].size() << ")\n  " << pad("TOPIC", 20) << pad("TYPE", 28) << pad("WRITERS", 8)
             << "READERS\n";
   for (const auto& t : j["topics"]) {
-    std::cout << "  " << pad(t["topic"], 18) << pad(t["type"], 26) << pad(std::to_string(t["writers"].get<int>()), 8)
+    std::cout << "  " << pad(t["topic"], 20) << pad(t["type"], 28) << pad(std::to_string(t["writers"].get<int>()), 8)
               << t["readers"].get<int>() << "\n";
     if (!t.contains("endpoints")) continue;
     for (const auto& e : t["endpoints"]) {

@@ -14,6 +14,7 @@
 #include "spy_discovery.hpp"
 #include "spy_term.hpp"
 #include "spy_topics.hpp"
+#include "topic_table.hpp"
 
 namespace escort::tools::spy {
 
@@ -97,18 +98,18 @@ class TopicRate {
 std::string table(const std::vector<Json>& rows, bool bw) {
   std::string out;
   char line[200];
-  std::snprintf(line, sizeof line, bw ? "%-18s %12s %10s %9s %9s %8s %7s\n" : "%-18s %9s %9s %9s %9s %8s %7s\n",
+  std::snprintf(line, sizeof line, bw ? "%-20s %12s %10s %9s %9s %8s %7s\n" : "%-18s %9s %9s %9s %9s %8s %7s\n",
                 "TOPIC", bw ? "B/s" : "RATE Hz", bw ? "MEAN B" : "MIN ms", bw ? "MIN B" : "MAX ms",
                 bw ? "MAX B" : "STD ms", "SAMPLES", "WINDOW");
   out += line;
   for (const auto& r : rows) {
     const std::string t = r["topic"];
     if (bw)
-      std::snprintf(line, sizeof line, "%-18s %12.0f %10.1f %9.0f %9.0f %8zu %6.1fs\n", t.c_str(),
+      std::snprintf(line, sizeof line, "%-20s %12.0f %10.1f %9.0f %9.0f %8zu %6.1fs\n", t.c_str(),
                     r["bytes_per_s"].get<double>(), r["mean_bytes"].get<double>(), r["min_bytes"].get<double>(),
                     r["max_bytes"].get<double>(), r["samples"].get<std::size_t>(), r["window_s"].get<double>());
     else
-      std::snprintf(line, sizeof line, "%-18s %9.2f %9.1f %9.1f %9.1f %8zu %6.1fs\n", t.c_str(),
+      std::snprintf(line, sizeof line, "%-20s %9.2f %9.1f %9.1f %9.1f %8zu %6.1fs\n", t.c_str(),
                     r["rate_hz"].get<double>(), 1e3 * r["interval_min_s"].get<double>(),
                     1e3 * r["interval_max_s"].get<double>(), 1e3 * r["interval_std_s"].get<double>(),
                     r["samples"].get<std::size_t>(), r["window_s"].get<double>());
@@ -131,9 +132,8 @@ int runRate(const RateOptions& o, const Globals& g) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (o.all)  // topics as they appear: every escort topic some writer offers
       for (const auto& e : d.endpoints())
-        for (const auto& t : missionTopics())
-          if (e.writer && e.topic == t.name && !rates.count(t.name))
-            rates.emplace(t.name, std::make_unique<TopicRate>(*p, t.name));
+        if (e.writer && findTopic(e.topic) && !rates.count(e.topic))
+          rates.emplace(e.topic, std::make_unique<TopicRate>(*p, e.topic));
     for (auto& [n, r] : rates) r->drain();
     if (Clock::now() < next) continue;
     next += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval));
@@ -151,7 +151,7 @@ int runRate(const RateOptions& o, const Globals& g) {
 Run setup(CLI::App& cmd, bool bandwidth) {
   auto o = std::make_shared<RateOptions>();
   o->bandwidth = bandwidth;
-  cmd.add_option("topic", o->topics, "topics: clock terrain intruders pose report team plan params status");
+  cmd.add_option("topic", o->topics, "topics: " + topicShortNames());
   cmd.add_flag("--all", o->all, "every escort topic a writer offers, picked up as it appears");
   cmd.add_option("--window", o->window, "seconds of samples the figures cover")->capture_default_str();
   cmd.add_option("--seconds", o->seconds, "stop after this many seconds (0: at Ctrl-C)")->capture_default_str();

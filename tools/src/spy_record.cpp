@@ -26,6 +26,7 @@
 #include "escort_idl_text.hpp"
 #include "spy_record_db.hpp"
 #include "spy_record_raw.hpp"
+#include "topic_table.hpp"
 
 namespace escort::tools::rec {
 
@@ -38,59 +39,10 @@ using SteadyClock = std::chrono::steady_clock;
 
 namespace {
 
-// How one mission topic is recorded, replayed and printed.
-struct Codec {
-  std::string name;       // "escort/pose"
-  std::string type_name;  // "escort::msg::RobotPose"
-  fdds::Topic* (*raw_topic)(wire::Participant&, const std::string&);
-  std::optional<json> (*to_json)(const Bytes&);
-  bool (*decodes)(const Bytes&);
-};
+// Every topic of the table is recorded, replayed and printed with its entry (topic_table.hpp).
+using Codec = TopicEntry;
 
-template <class PST>
-fdds::Topic* rawTopic(wire::Participant& p, const std::string& name) {
-  return p.topic<RawType<PST>>(name);
-}
-
-template <class PST>
-std::optional<json> toJsonOf(const Bytes& b) {
-  thread_local PST type;
-  typename PST::type sample;
-  if (!decodeCdr(type, b, sample)) return std::nullopt;
-  return escort::tools::toJson(sample);
-}
-
-template <class PST>
-bool decodes(const Bytes& b) {
-  thread_local PST type;
-  thread_local typename PST::type sample;
-  return decodeCdr(type, b, sample);
-}
-
-template <class PST>
-Codec codec(const char* name) {
-  PST type;
-  return {name, type.getName(), &rawTopic<PST>, &toJsonOf<PST>, &decodes<PST>};
-}
-
-const std::vector<Codec>& codecs() {
-  namespace m = escort::msg;
-  namespace t = escort::wire::topic;
-  static const std::vector<Codec> c = {
-      codec<m::ClockPubSubType>(t::kClock),         codec<m::TerrainTilePubSubType>(t::kTerrain),
-      codec<m::IntrudersPubSubType>(t::kIntruders), codec<m::RobotPosePubSubType>(t::kPose),
-      codec<m::ReportPubSubType>(t::kReport),       codec<m::TeamPosesPubSubType>(t::kTeam),
-      codec<m::PlanPubSubType>(t::kPlan),           codec<m::ParamsPubSubType>(t::kParams),
-      codec<m::StatusPubSubType>(t::kStatus),
-  };
-  return c;
-}
-
-const Codec* findCodec(const std::string& name) {
-  for (const auto& c : codecs())
-    if (c.name == name) return &c;
-  return nullptr;
-}
+const Codec* findCodec(const std::string& name) { return findTopic(name); }
 
 // The phase of a recorded escort/status sample, if it decodes.
 std::optional<escort::msg::Status> statusOf(const Bytes& b) {
@@ -217,8 +169,8 @@ class Recorder : public fdds::DomainParticipantListener {
   // The full names of @p given (every mission topic when empty); checked before the file is made.
   static std::vector<std::string> resolveTopics(const std::vector<std::string>& given) {
     std::vector<std::string> all;
-    for (const auto& c : codecs())
-      if (c.name != wire::topic::kIntruders) all.push_back(c.name);
+    for (const auto& c : topicTable())
+      if (c.recorded_by_default) all.push_back(c.name);
     if (given.empty()) return all;
     std::vector<std::string> out;
     for (const auto& g : given) out.push_back(missionTopic(g));
@@ -227,7 +179,8 @@ class Recorder : public fdds::DomainParticipantListener {
 
   void openReader(const Codec& c, std::int64_t id) {
     fdds::DataReaderQos qos;
-    wire::check(subscriber_->get_datareader_qos_from_profile(c.name, qos), "reading the reader profile " + c.name);
+    wire::check(subscriber_->get_datareader_qos_from_profile(c.qos_profile, qos),
+                "reading the reader profile " + c.qos_profile);
     // Every sample: keep all, whatever depth the mission's readers keep.
     qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
     qos.resource_limits().max_samples = 0;
@@ -333,7 +286,7 @@ int Recorder::run() {
 // reliability and durability the recording's first offered QoS overrides).
 fdds::DataWriter* playWriter(wire::Participant& p, fdds::Publisher* pub, const Codec& c, const std::string& qos_text) {
   fdds::DataWriterQos qos;
-  wire::check(pub->get_datawriter_qos_from_profile(c.name, qos), "reading the writer profile " + c.name);
+  wire::check(pub->get_datawriter_qos_from_profile(c.qos_profile, qos), "reading the writer profile " + c.qos_profile);
   const auto offered = json::parse(qos_text, nullptr, false);
   if (offered.is_array() && !offered.empty() && offered[0].is_object()) {
     const auto& q = offered[0];
@@ -398,13 +351,7 @@ bool playOnce(const RecordingReader& db, const PlayWriters& writers, double rate
 
 }  // namespace
 
-std::string missionTopic(const std::string& given) {
-  const std::string name = given.rfind("escort/", 0) == 0 ? given : "escort/" + given;
-  if (findCodec(name)) return name;
-  std::string all;
-  for (const auto& c : codecs()) all += " " + c.name.substr(7);
-  throw UsageError("unknown topic '" + given + "'; topics:" + all);
-}
+std::string missionTopic(const std::string& given) { return topicEntry(given).name; }
 
 void addRecordOptions(CLI::App& cmd, RecordOptions& o) {
   cmd.add_option("file", o.file, "the SQLite file to write")->required();

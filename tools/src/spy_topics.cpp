@@ -2,10 +2,10 @@
 
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
-#include "convert.hpp"
 #include "escort/core/error.hpp"
-#include "escort/msg/escortPubSubTypes.h"
 #include "escort/wire/take.hpp"
+#include "spy_record_raw.hpp"
+#include "topic_table.hpp"
 
 namespace escort::tools::spy {
 
@@ -13,37 +13,37 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
-template <class PubSubType, class T>
-class TypedTap : public Tap {
+class RawTap : public Tap {
  public:
-  TypedTap(escort::wire::Participant& p, const std::string& topic, int min_depth)
-      : topic_(topic), reader_(create(p, topic, min_depth)) {}
+  RawTap(escort::wire::Participant& p, const TopicEntry& e, int min_depth) : entry_(e), reader_(create(p, min_depth)) {}
 
   std::size_t drain(const SampleSink& sink) override {
     std::size_t n = 0;
     for (escort::wire::TakeStatus s;
          (s = escort::wire::takeNext(reader_, sample_, info_)) != escort::wire::TakeStatus::NONE;) {
       ++n;
-      if (s == escort::wire::TakeStatus::UNDECODABLE) {
+      auto j = s == escort::wire::TakeStatus::OK ? entry_.to_json(sample_.bytes) : std::nullopt;
+      if (!j) {
         ++undecodable_;
         continue;
       }
       // The CDR size of this very sample (encapsulation included), as the writer sent it.
-      const auto bytes = static_cast<std::size_t>(type_.getSerializedSizeProvider(&sample_)());
-      sink(toJson(sample_), sampleMeta(topic_, info_), bytes);
+      sink(*j, sampleMeta(entry_.name, info_), sample_.bytes.size());
     }
     return n;
   }
   fdds::DataReader* reader() const override { return reader_; }
+  std::size_t undecodable() const override { return undecodable_; }
 
-  static fdds::DataReader* create(escort::wire::Participant& p, const std::string& topic, int min_depth) {
-    auto* t = p.topic<PubSubType>(topic);
-    if (min_depth <= 0) return p.reader(t);
+ private:
+  fdds::DataReader* create(escort::wire::Participant& p, int min_depth) {
+    auto* t = entry_.raw_topic(p, entry_.name);
     // Its own subscriber, deleted with the participant's other entities (delete_contained_entities).
     auto* sub = p.get()->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (!sub) throw Error("DDS: cannot create a subscriber for " + topic);
+    if (!sub) throw Error("DDS: cannot create a subscriber for " + entry_.name);
     fdds::DataReaderQos q;
-    escort::wire::check(sub->get_datareader_qos_from_profile(topic, q), "reading the reader profile " + topic);
+    escort::wire::check(sub->get_datareader_qos_from_profile(entry_.qos_profile, q),
+                        "reading the reader profile " + entry_.qos_profile);
     if (q.history().kind == fdds::KEEP_LAST_HISTORY_QOS && q.history().depth < min_depth) {
       q.history().depth = min_depth;
       auto& rl = q.resource_limits();
@@ -52,76 +52,23 @@ class TypedTap : public Tap {
       if (rl.max_samples > 0 && rl.max_samples < min_depth) rl.max_samples = min_depth;
     }
     auto* r = sub->create_datareader(t, q);
-    if (!r) throw Error("DDS: cannot create a reader on " + topic);
+    if (!r) throw Error("DDS: cannot create a reader on " + entry_.name);
     return r;
   }
-  std::size_t undecodable() const override { return undecodable_; }
 
- private:
-  std::string topic_;
+  const TopicEntry& entry_;
   fdds::DataReader* reader_;
-  PubSubType type_;
-  T sample_;
+  rec::RawSample sample_;
   fdds::SampleInfo info_;
   std::size_t undecodable_ = 0;
 };
 
-using Factory = std::unique_ptr<Tap> (*)(escort::wire::Participant&, const std::string&, int);
-
-template <class PubSubType, class T>
-std::unique_ptr<Tap> make(escort::wire::Participant& p, const std::string& topic, int min_depth) {
-  return std::make_unique<TypedTap<PubSubType, T>>(p, topic, min_depth);
-}
-
-struct Row {
-  TopicInfo info;
-  Factory factory;
-};
-
-const std::vector<Row>& rows() {
-  namespace m = escort::msg;
-  namespace t = escort::wire::topic;
-  auto row = [](const char* name, const char* type, Factory f) {
-    return Row{{name, std::string(name).substr(7), type}, f};
-  };
-  static const std::vector<Row> r = {
-      row(t::kClock, "escort::msg::Clock", make<m::ClockPubSubType, m::Clock>),
-      row(t::kTerrain, "escort::msg::TerrainTile", make<m::TerrainTilePubSubType, m::TerrainTile>),
-      row(t::kIntruders, "escort::msg::Intruders", make<m::IntrudersPubSubType, m::Intruders>),
-      row(t::kPose, "escort::msg::RobotPose", make<m::RobotPosePubSubType, m::RobotPose>),
-      row(t::kReport, "escort::msg::Report", make<m::ReportPubSubType, m::Report>),
-      row(t::kTeam, "escort::msg::TeamPoses", make<m::TeamPosesPubSubType, m::TeamPoses>),
-      row(t::kPlan, "escort::msg::Plan", make<m::PlanPubSubType, m::Plan>),
-      row(t::kParams, "escort::msg::Params", make<m::ParamsPubSubType, m::Params>),
-      row(t::kStatus, "escort::msg::Status", make<m::StatusPubSubType, m::Status>),
-  };
-  return r;
-}
-
 }  // namespace
 
-const std::vector<TopicInfo>& missionTopics() {
-  static const std::vector<TopicInfo> t = [] {
-    std::vector<TopicInfo> v;
-    for (const auto& r : rows()) v.push_back(r.info);
-    return v;
-  }();
-  return t;
-}
-
-std::string resolveTopic(const std::string& given) {
-  std::string all;
-  for (const auto& t : missionTopics()) {
-    if (given == t.name || given == t.short_name) return t.name;
-    all += " " + t.short_name;
-  }
-  throw UsageError("unknown topic '" + given + "'; topics:" + all + " (the escort/ prefix is optional)");
-}
+std::string resolveTopic(const std::string& given) { return topicEntry(given).name; }
 
 std::unique_ptr<Tap> makeTap(escort::wire::Participant& p, const std::string& topic, int min_depth) {
-  for (const auto& r : rows())
-    if (r.info.name == topic) return r.factory(p, topic, min_depth);
-  throw UsageError("unknown topic '" + topic + "'");
+  return std::make_unique<RawTap>(p, topicEntry(topic), min_depth);
 }
 
 }  // namespace escort::tools::spy

@@ -14,24 +14,15 @@
 
 namespace escort::tools::spy {
 
-/// @brief One of escort's topics.
-struct TopicInfo {
-  std::string name;        ///< "escort/pose"
-  std::string short_name;  ///< "pose"
-  std::string type_name;   ///< the registered type, "escort::msg::RobotPose"
-};
-
-/// @brief Every topic of the wire contract (idl/escort.idl), in DESIGN.md's order.
-const std::vector<TopicInfo>& missionTopics();
-
-/// @brief The full name of a topic given as "pose" or "escort/pose".
+/// @brief The full name of a topic given as "pose" or "escort/pose" (topic_table.hpp's table).
 /// @throws escort::UsageError (exit 2) listing the topics when there is no such topic.
 std::string resolveTopic(const std::string& given);
 
 /// @brief Called for each sample: its JSON (convert.hpp), metadata, serialized size in bytes.
 using SampleSink = std::function<void(const nlohmann::ordered_json&, const SampleMeta&, std::size_t bytes)>;
 
-/// @brief A reader on one topic (QoS profile named like the topic) that decodes what it takes.
+/// @brief A reader on one topic (its QoS profile) that takes the CDR bytes and decodes them with the
+/// table's converter: one code path for every topic of the table.
 class Tap {
  public:
   virtual ~Tap() = default;
@@ -44,7 +35,7 @@ class Tap {
   virtual std::size_t undecodable() const = 0;
 };
 
-/// @brief A tap on @p topic (a full name from missionTopics()) of @p p, with the topic's reader
+/// @brief A tap on @p topic (a full name of topicTable()) of @p p, with the topic's reader
 /// profile; a KEEP_LAST history of at least @p min_depth samples when that is more than the
 /// profile's (a monitor that polls must not lose the clock's samples to a depth of 16).
 std::unique_ptr<Tap> makeTap(escort::wire::Participant& p, const std::string& topic, int min_depth = 0);

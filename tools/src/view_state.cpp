@@ -41,6 +41,7 @@ void ViewState::onTile(const msg::TerrainTile& t, const Guid& writer) {
     return;
   }
   map_digest_ = t.map_digest();
+  world_ = writer.guidPrefix;
   wire::Limits l;
   l.map_width = map_->width();
   l.map_height = map_->height();
@@ -103,6 +104,23 @@ void ViewState::onStatus(const msg::Status& s, const Guid& writer) {
     if (track_.empty() || track_.back().tick < s.tick()) track_.push_back({s.tick(), p});
   }
   changed_ = true;
+}
+
+void ViewState::onMission(const msg::MissionConfig& m, const Guid& writer) {
+  Config c;
+  if (!accept(wire::topic::kMission, wire::validate(m, &c), writer)) return;
+  auto& known = missions_[writer.guidPrefix];
+  last_mission_ = writer.guidPrefix;
+  if (known.digest == m.digest()) return;
+  known = {m.digest(), missionParams(c)};
+  changed_ = true;
+}
+
+const MissionParams* ViewState::mission() const {
+  const auto& from = world_ ? world_ : last_mission_;
+  if (!from) return nullptr;
+  const auto it = missions_.find(*from);
+  return it == missions_.end() ? nullptr : &it->second.params;
 }
 
 std::optional<Pose> ViewState::convoy() const { return convoy_; }

@@ -52,6 +52,9 @@ class ViewState {
   void onReport(const msg::Report& r, const Guid& writer);
   void onPlan(const msg::Plan& p, const Guid& writer);
   void onStatus(const msg::Status& s, const Guid& writer);
+  /// @brief A mission's configuration (escort/mission), kept per writer: mission() is the one of the
+  /// terrain's writer (the world whose map is drawn), whichever of the two came first.
+  void onMission(const msg::MissionConfig& m, const Guid& writer);
   /// @brief Counts a sample that could not be decoded.
   void onUndecodable(const std::string& topic, const Guid& writer);
 
@@ -69,6 +72,9 @@ class ViewState {
   const std::map<int, Sighted>& sighted() const { return sighted_; }
   const std::vector<Cell>& plan() const { return plan_; }
   const std::optional<StatusLine>& status() const { return status_; }
+  /// @brief The parameters of the drawn mission's escort/mission (before the map: the latest one);
+  /// nullptr while none came.
+  const MissionParams* mission() const;
   /// @brief Changes since the last call (true once after any accepted sample).
   bool takeChanged();
   /// @brief Rejected samples: topic -> reason -> count.
@@ -91,6 +97,12 @@ class ViewState {
   std::vector<Cell> plan_;
   std::uint64_t plan_tick_ = 0;
   std::optional<StatusLine> status_;
+  struct Mission {
+    std::uint64_t digest = 0;
+    MissionParams params;
+  };
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, Mission> missions_;  // by writer
+  std::optional<eprosima::fastrtps::rtps::GuidPrefix_t> world_, last_mission_;  // the terrain's writer; the newest
   bool changed_ = false;
   wire::Rejections rejections_;
 };
