@@ -12,3 +12,7 @@ escort_add_spy_test(test_spy_robots 174)
 escort_add_spy_test(test_spy_map 176)
 escort_add_spy_test(test_spy_errors 178)
 escort_add_spy_test(test_spy_profile 177)
+# The one topic table against a live mission, record and play of every topic (issue 16).
+escort_add_spy_test(test_spy_record_topics 171)
+# escort-view: the mission's sensor ranges, the keys (headless --keys).
+escort_add_spy_test(test_spy_view 173)
