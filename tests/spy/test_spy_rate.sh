@@ -25,7 +25,8 @@ assert bw["mean_bytes"] == size
 assert abs(bw["bytes_per_s"] - expected_rate * size) <= 0.1 * expected_rate * size
 assert abs(bw["bytes_per_s"] - bw["samples"] / bw["window_s"] * size) <= 0.1 * bw["bytes_per_s"]
 PY
-# --all picks up every topic a writer offers: nine.
+# --all picks up every topic a writer offers: the twelve of escort::wire::topic.
 "$BIN/escort-spy" hz --all --seconds 3 --interval 3 --json >"$WORK/all.jsonl" || fail "hz --all failed"
-(($(wc -l <"$WORK/all.jsonl") == 9)) || fail "hz --all: $(cat "$WORK/all.jsonl")"
+(($(wc -l <"$WORK/all.jsonl") == 12)) && grep -q '"topic":"escort/mission"' "$WORK/all.jsonl" ||
+  fail "hz --all: $(cat "$WORK/all.jsonl")"
 echo "ok"
