@@ -144,7 +144,7 @@ int ViewApp::runHeadless() {
       printRejected();
       return escort::app::kExitOk;
     }
-    if (finished()) {
+    if (finished() && static_cast<long long>(st->tick) < *options_.at_tick) {
       std::fprintf(stderr, "escort-view: the mission ended at tick %llu, before tick %lld\n",
                    static_cast<unsigned long long>(st->tick), *options_.at_tick);
       return escort::app::kExitFailure;
