@@ -151,14 +151,17 @@ void BeliefMap::recomputePaperDanger(const std::vector<Cell>& before) {
   x0 = std::max(0, x0 - kPaperDangerReach), y0 = std::max(0, y0 - kPaperDangerReach);
   x1 = std::min(width() - 1, x1 + kPaperDangerReach), y1 = std::min(height() - 1, y1 + kPaperDangerReach);
   const auto window = paperDangerWindow(width(), height(), paper_drawn_, x0, y0, x1, y1);
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      const auto d = window(x - x0, y - y0);
-      const auto i = danger_.index(x, y);
-      if (danger_.at(i) == d) continue;
-      danger_.at(i) = d;
-      refreshDanger(i);
+  const auto n = static_cast<std::size_t>(x1 - x0 + 1);
+  for (int y = y0; y <= y1; ++y) {
+    const std::uint8_t* now = &window(0, y - y0);
+    const std::size_t row = danger_.index(x0, y);
+    if (std::equal(now, now + n, &danger_.at(row))) continue;  // an unchanged row at memcmp speed
+    for (std::size_t j = 0; j < n; ++j) {
+      if (danger_.at(row + j) == now[j]) continue;
+      danger_.at(row + j) = now[j];
+      refreshDanger(row + j);
     }
+  }
 }
 
 void BeliefMap::update(long tick) {

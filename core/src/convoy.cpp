@@ -18,7 +18,10 @@ ConvoyBrain::ConvoyBrain(const TerrainMap& map, const MissionParams& params)
       goal_(map.goal),
       belief_(map.width(), map.height(), params.belief),
       sensor_(map.width(), map.height()),
-      planner_(std::make_unique<DStarLite>(belief_.costs(), map.start, map.goal)) {
+      planner_(params.belief.danger_model == DangerModel::PAPER
+                   ? std::unique_ptr<IncrementalPlanner>(
+                         std::make_unique<AStarReplanner>(belief_.costs(), map.start, map.goal))
+                   : std::make_unique<DStarLite>(belief_.costs(), map.start, map.goal)) {
   pose_.heading = std::atan2(map.goal.y - map.start.y, map.goal.x - map.start.x);
 }
 

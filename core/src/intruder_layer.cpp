@@ -28,10 +28,10 @@ Grid<std::uint8_t> intruderLayer(int width, int height, const std::vector<Cell>&
 }
 
 namespace {
-// 255 - round(sqrt(d2)) of each squared distance below kPaperDangerReach2, computed once.
+// 255 - round(sqrt(d2)) of each squared distance below kPaperDangerReach2, and 0 at it, computed once.
 const std::vector<std::uint8_t>& paperLevels() {
   static const auto table = [] {
-    std::vector<std::uint8_t> t(kPaperDangerReach2);
+    std::vector<std::uint8_t> t(kPaperDangerReach2 + 1, 0);
     for (int d2 = 0; d2 < kPaperDangerReach2; ++d2)
       t[d2] = static_cast<std::uint8_t>(255 - std::lround(std::sqrt(static_cast<double>(d2))));
     return t;
@@ -65,22 +65,27 @@ Grid<std::uint8_t> paperDangerWindow(int width, int height, const std::vector<Ce
             static_cast<std::uint8_t>(255 - std::min(255.0f, std::round(dist.at<float>(y - by0, x - bx0))));
     return out;
   }
-  // A few: the nearest one's squared distance, row by row, through the level table.
+  // A few: the nearest one's squared distance, row by row, through the level table. Intruder by
+  // intruder over a row, (x - c)^2 read from a table of squares: loops the compiler vectorises.
   const auto& levels = paperLevels();
-  std::vector<int> dy2(src.size());
+  std::vector<int> sq(2 * static_cast<std::size_t>(width) + 1);  // sq[i] = (i - width)^2
+  for (int i = 0; i <= 2 * width; ++i) sq[static_cast<std::size_t>(i)] = (i - width) * (i - width);
+  const int n = x1 - x0 + 1;
+  std::vector<int> best(static_cast<std::size_t>(n));
   for (int y = y0; y <= y1; ++y) {
+    std::fill(best.begin(), best.end(), kPaperDangerReach2);
     bool near = false;
-    for (std::size_t k = 0; k < src.size(); ++k) {
-      dy2[k] = (y - src[k].y) * (y - src[k].y);
-      near = near || dy2[k] < kPaperDangerReach2;
+    for (const auto& c : src) {
+      const int dy2 = (y - c.y) * (y - c.y);
+      if (dy2 >= kPaperDangerReach2) continue;
+      near = true;
+      const int* s2 = &sq[static_cast<std::size_t>(x0 - c.x + width)];
+      int* b = best.data();
+      for (int j = 0; j < n; ++j) b[j] = std::min(b[j], s2[j] + dy2);
     }
     if (!near) continue;
     std::uint8_t* row = &out(0, y - y0);
-    for (int x = x0; x <= x1; ++x) {
-      int best = kPaperDangerReach2;
-      for (std::size_t k = 0; k < src.size(); ++k) best = std::min(best, (x - src[k].x) * (x - src[k].x) + dy2[k]);
-      if (best < kPaperDangerReach2) row[x - x0] = levels[static_cast<std::size_t>(best)];
-    }
+    for (int j = 0; j < n; ++j) row[j] = levels[static_cast<std::size_t>(best[static_cast<std::size_t>(j)])];
   }
   return out;
 }

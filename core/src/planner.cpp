@@ -50,6 +50,45 @@ PlanResult aStar(const CostGrid& grid, Cell start, Cell goal) {
   return r;
 }
 
+PlanResult AStarReplanner::plan(std::size_t max_steps) {
+  if (stale_) {
+    last_ = PlanResult{};
+    if (!grid_.inside(start_) || grid_.blocked(grid_.index(start_))) {
+      last_.status = PlanStatus::START_BLOCKED;
+    } else if (!grid_.inside(goal_) || grid_.blocked(grid_.index(goal_))) {
+      last_.status = PlanStatus::GOAL_BLOCKED;
+    } else {
+      const CostGridSearch search{grid_};
+      const AStarOutcome found = gridAStar<AStarTies::DEEPER_FIRST>(search, start_, goal_, buf_);
+      last_.expanded = found.expanded;
+      if (found.reached) {
+        last_.status = PlanStatus::OK;
+        last_.cost = buf_.g[found.nearest];
+        tracePath(search, buf_, found.nearest, last_.path);
+      }
+    }
+    stale_ = false;
+  }
+  auto r = currentPlan(max_steps);
+  r.expanded = last_.expanded;
+  return r;
+}
+
+PlanResult AStarReplanner::currentPlan(std::size_t max_steps) const {
+  PlanResult r;
+  r.status = last_.status;
+  r.cost = last_.cost;
+  if (last_.path.empty()) return r;
+  const std::size_t n = max_steps >= last_.path.size() ? last_.path.size() : max_steps + 1;
+  r.path.assign(last_.path.begin(), last_.path.begin() + static_cast<std::ptrdiff_t>(n));
+  return r;
+}
+
+double AStarReplanner::bytesPerCell() const {
+  const double per_cell = sizeof(Cost) + sizeof(std::uint32_t);
+  return per_cell + static_cast<double>(buf_.open.capacity() * sizeof(AStarBuffers<Cost>::Entry)) / grid_.size();
+}
+
 std::vector<Cost> dijkstraToGoal(const CostGrid& grid, Cell goal) {
   std::vector<Cost> g(grid.size(), kInfiniteCost);
   if (!grid.inside(goal)) return g;

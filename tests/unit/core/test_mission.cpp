@@ -58,7 +58,7 @@ TEST(Mission, weightsChangeMidMission) {
   EXPECT_EQ(m.lastPlan().status, PlanStatus::OK);
 }
 
-TEST(Mission, paperDangerModelMissionsReachTheGoalAndDStarLiteAgreesWithAStar) {
+TEST(Mission, paperDangerModelMissionsReachTheGoalWithOptimalPlans) {
   for (int seed = 1; seed <= 2; ++seed) {
     Config c = seeded(seed);
     c.set("map.height=400");  // still more than the transform's reach of 255 cells
@@ -67,11 +67,14 @@ TEST(Mission, paperDangerModelMissionsReachTheGoalAndDStarLiteAgreesWithAStar) {
     EXPECT_EQ(m.params().belief.danger_model, DangerModel::PAPER);
     int compared = 0;
     while (m.step()) {
-      // Many cells change a tick under this model: the repaired plan must still be optimal.
+      // Under this model the convoy plans with A* from scratch: its plans must cost what Dijkstra's do.
       if (m.tick() % 37 != 0 || m.lastPlan().status != PlanStatus::OK) continue;
       const auto plan = m.lastPlan();
-      const auto a = aStar(m.convoy().belief().costs(), plan.path.front(), m.convoy().goal());
-      EXPECT_EQ(a.cost, plan.cost) << "seed " << seed << " tick " << m.tick();
+      const auto& costs = m.convoy().belief().costs();
+      const auto exact = dijkstraToGoal(costs, m.convoy().goal());
+      EXPECT_EQ(exact[costs.index(plan.path.front())], plan.cost) << "seed " << seed << " tick " << m.tick();
+      const auto whole = m.convoy().fullPlan();
+      EXPECT_EQ(pathCost(costs, whole.path), plan.cost) << "seed " << seed << " tick " << m.tick();
       ++compared;
     }
     EXPECT_GT(compared, 5);

@@ -91,7 +91,7 @@ class ConvoyBrain {
   Cell goal_;
   BeliefMap belief_;
   FootprintSensor sensor_;
-  std::unique_ptr<DStarLite> planner_;
+  std::unique_ptr<IncrementalPlanner> planner_;  ///< D* Lite, or A* from scratch under the paper's danger model
   Timing timing_;
   std::optional<long> prepared_;   ///< the tick prepare() ran for, until step() finishes it
   PlanResult plan_;                ///< the plan of the last replan()

@@ -22,35 +22,35 @@
 namespace escort {
 
 /// @brief Incremental shortest paths from any start to a fixed goal.
-class DStarLite {
+class DStarLite final : public IncrementalPlanner {
  public:
   /// @brief Plans on @p grid (kept by reference; it must outlive the planner) towards @p goal.
   DStarLite(const CostGrid& grid, Cell start, Cell goal);
 
   /// @brief The convoy is now at @p start.
-  void moveStart(Cell start);
+  void moveStart(Cell start) override;
   /// @brief The CellCost of these cells (indices) changed since the last plan().
   void cellsChanged(const std::vector<std::uint32_t>& cells);
   /// @brief The same, knowing each cell's CellCost before the change.
-  void cellsChanged(const std::vector<CellChange>& changes);
+  void cellsChanged(const std::vector<CellChange>& changes) override;
   /// @brief The weights changed: every edge cost may have, so the search restarts from scratch.
-  void weightsChanged();
+  void weightsChanged() override;
 
   /// @brief Repairs the plan and returns the path from the current start and its cost. With
   /// @p max_steps the path holds only its first max_steps steps (what a robot needs to move; the
   /// walk down a whole path costs as much as a small repair), and the cost is still the whole
   /// path's, rhs(start).
-  PlanResult plan(std::size_t max_steps = SIZE_MAX);
+  PlanResult plan(std::size_t max_steps = SIZE_MAX) override;
   /// @brief The path of the last repair, without repairing (the same as plan(max_steps) returned
   /// when nothing changed since).
-  PlanResult currentPlan(std::size_t max_steps = SIZE_MAX) const;
+  PlanResult currentPlan(std::size_t max_steps = SIZE_MAX) const override;
 
   /// @brief g of a cell after plan(): its cost to the goal as far as the search knows.
   Cost costToGoal(Cell c) const { return std::min(g_[grid_.index(c)], rhs_[grid_.index(c)]); }
   Cell start() const { return start_; }
   Cell goal() const { return goal_; }
   /// @brief Bytes held per cell, heap included (for the memory target).
-  double bytesPerCell() const;
+  double bytesPerCell() const override;
 
  private:
   struct Key {

@@ -139,6 +139,48 @@ void tracePath(const S& grid, const AStarBuffers<typename S::CostType>& buf, std
 /// @brief A* from scratch on a CostGrid, start to goal, with the grid's octile heuristic.
 PlanResult aStar(const CostGrid& grid, Cell start, Cell goal);
 
+/// @brief The convoy's global planner as ConvoyBrain drives it: D* Lite (dstar_lite.hpp) or
+/// AStarReplanner. Call moveStart(), cellsChanged(), weightsChanged() as things change, then plan().
+class IncrementalPlanner {
+ public:
+  virtual ~IncrementalPlanner() = default;
+  /// @brief The convoy is now at @p start.
+  virtual void moveStart(Cell start) = 0;
+  /// @brief These cells' CellCost changed since the last plan().
+  virtual void cellsChanged(const std::vector<CellChange>& changes) = 0;
+  /// @brief The weights changed.
+  virtual void weightsChanged() = 0;
+  /// @brief An optimal path from the current start: its first @p max_steps steps, the whole cost.
+  virtual PlanResult plan(std::size_t max_steps = SIZE_MAX) = 0;
+  /// @brief The path of the last plan() (its first @p max_steps steps), without planning.
+  virtual PlanResult currentPlan(std::size_t max_steps = SIZE_MAX) const = 0;
+  /// @brief Bytes held per cell (for the memory target).
+  virtual double bytesPerCell() const = 0;
+};
+
+/// @brief A* from scratch (aStar()) whenever anything changed since the last plan(): cheaper than
+/// D* Lite's repairs when most cells change every tick (planner.danger_model paper).
+class AStarReplanner final : public IncrementalPlanner {
+ public:
+  /// @brief Plans on @p grid (kept by reference; it must outlive the planner) towards @p goal.
+  AStarReplanner(const CostGrid& grid, Cell start, Cell goal) : grid_(grid), start_(start), goal_(goal) {}
+  void moveStart(Cell start) override {
+    if (!(start == start_)) start_ = start, stale_ = true;
+  }
+  void cellsChanged(const std::vector<CellChange>& changes) override { stale_ = stale_ || !changes.empty(); }
+  void weightsChanged() override { stale_ = true; }
+  PlanResult plan(std::size_t max_steps = SIZE_MAX) override;
+  PlanResult currentPlan(std::size_t max_steps = SIZE_MAX) const override;
+  double bytesPerCell() const override;
+
+ private:
+  const CostGrid& grid_;
+  Cell start_, goal_;
+  bool stale_ = true;
+  PlanResult last_;  // the whole path of the last search
+  AStarBuffers<Cost> buf_;
+};
+
 /// @brief Dijkstra from @p goal over reversed edges: the exact cost-to-goal of every cell
 /// (kInfiniteCost where the goal cannot be reached).
 std::vector<Cost> dijkstraToGoal(const CostGrid& grid, Cell goal);
