@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
+#include <type_traits>
 
 #include "escort/core/dstar_lite.hpp"
 #include "escort/core/planner.hpp"
@@ -20,7 +21,8 @@ CellCost randomCell(std::uint32_t r) {
 }
 
 // Checks one plan against Dijkstra from scratch on the same costs.
-void checkAgainstDijkstra(const CostGrid& grid, DStarLite& planner) {
+template <typename Planner>
+void checkAgainstDijkstra(const CostGrid& grid, Planner& planner) {
   const auto r = planner.plan();
   const auto oracle = dijkstraToGoal(grid, planner.goal());
   const auto si = grid.index(planner.start());
@@ -51,9 +53,10 @@ void checkAgainstDijkstra(const CostGrid& grid, DStarLite& planner) {
   RC_ASSERT(std::equal(prefix.path.begin(), prefix.path.end(), r.path.begin()));
 }
 
-}  // namespace
-
-RC_GTEST_PROP(DStarLite, equalsDijkstraAfterEveryRepair, ()) {
+// A random grid, then random bursts of cell changes, moves and weight changes, each plan checked
+// against Dijkstra.
+template <typename Planner>
+void planAfterEveryChange() {
   const int w = *rc::gen::inRange(4, 36);
   const int h = *rc::gen::inRange(4, 36);
   CostWeights weights{*rc::gen::inRange(0, 4) * 0.5, *rc::gen::inRange(0, 3) * 0.25, *rc::gen::inRange(0, 5) * 1.0,
@@ -64,7 +67,7 @@ RC_GTEST_PROP(DStarLite, equalsDijkstraAfterEveryRepair, ()) {
   for (std::size_t i = 0; i < grid.size(); ++i) grid.set(i, randomCell(cells[i]));
   const Cell start{*rc::gen::inRange(0, w), *rc::gen::inRange(0, h)};
   const Cell goal{*rc::gen::inRange(0, w), *rc::gen::inRange(0, h)};
-  DStarLite planner(grid, start, goal);
+  Planner planner(grid, start, goal);
   checkAgainstDijkstra(grid, planner);
 
   const int steps = *rc::gen::inRange(1, 12);
@@ -86,10 +89,14 @@ RC_GTEST_PROP(DStarLite, equalsDijkstraAfterEveryRepair, ()) {
             changes.push_back(before);
           }
         }
-      if (with_before)
+      if constexpr (std::is_same_v<Planner, DStarLite>) {
+        if (with_before)
+          planner.cellsChanged(changes);
+        else
+          planner.cellsChanged(changed);
+      } else {
         planner.cellsChanged(changes);
-      else
-        planner.cellsChanged(changed);
+      }
     } else if (op < 9) {  // the robot moves along its plan, or jumps
       const auto r = planner.plan();
       if (r.status == PlanStatus::OK && r.path.size() > 1 && op < 8) {
@@ -105,6 +112,13 @@ RC_GTEST_PROP(DStarLite, equalsDijkstraAfterEveryRepair, ()) {
     checkAgainstDijkstra(grid, planner);
   }
 }
+
+}  // namespace
+
+RC_GTEST_PROP(DStarLite, equalsDijkstraAfterEveryRepair, ()) { planAfterEveryChange<DStarLite>(); }
+
+// The paper danger model's planner: A* again whenever anything changed.
+RC_GTEST_PROP(AStarReplanner, equalsDijkstraAfterEveryChange, ()) { planAfterEveryChange<AStarReplanner>(); }
 
 RC_GTEST_PROP(AStar, equalsDijkstra, ()) {
   const int w = *rc::gen::inRange(2, 40), h = *rc::gen::inRange(2, 40);

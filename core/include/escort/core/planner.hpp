@@ -172,6 +172,8 @@ class AStarReplanner final : public IncrementalPlanner {
   PlanResult plan(std::size_t max_steps = SIZE_MAX) override;
   PlanResult currentPlan(std::size_t max_steps = SIZE_MAX) const override;
   double bytesPerCell() const override;
+  Cell start() const { return start_; }
+  Cell goal() const { return goal_; }
 
  private:
   const CostGrid& grid_;
