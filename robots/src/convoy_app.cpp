@@ -71,10 +71,11 @@ void ConvoyApp::start() {
   // Hello once the world hears the convoy's team poses and the expected scouts' report writers
   // have matched the convoy's reader (bounded: scouts may come later, and then wait for it).
   link_.waitMatched(team_w_, 1, 3.0);
-  link_.waitMatched(report_r_, params_.scouts, 3.0);
+  const int matched = link_.waitMatched(report_r_, params_.scouts, 3.0);
   restoreBelief();
   link_.hello(state_);
-  std::fprintf(stderr, "escort-convoy: terrain %d x %d received, announced\n", map_.width(), map_.height());
+  std::fprintf(stderr, "escort-convoy: terrain %d x %d received, announced (%d of %d scouts' report writers matched)\n",
+               map_.width(), map_.height(), matched, params_.scouts);
 }
 
 void ConvoyApp::restoreBelief() {
@@ -240,8 +241,10 @@ void ConvoyApp::tryRelay(bool give_up) {
       return;  // its report's arrival (or its death) calls again
   }
   if (give_up)
-    std::fprintf(stderr, "escort-convoy: tick %llu: reports missing from some scouts; relaying what came\n",
-                 static_cast<unsigned long long>(relay_->tick));
+    std::fprintf(stderr,
+                 "escort-convoy: tick %llu: reports missing from some scouts; relaying what came (%d report "
+                 "writers matched)\n",
+                 static_cast<unsigned long long>(relay_->tick), wire::matchedWriters(report_r_));
   const auto done = std::move(*relay_);
   relay_.reset();
   publish(team_w_, &m);

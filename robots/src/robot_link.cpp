@@ -278,12 +278,12 @@ RobotLink::Mission RobotLink::join(const Config& own, const app::ConfigOrigins& 
   return {std::move(config), std::move(params), std::move(map)};
 }
 
-void RobotLink::waitMatched(fdds::DataWriter* writer, int count, double max_s) {
-  wire::waitMatched(writer, count, max_s, [this] { keepAlive(); });
+int RobotLink::waitMatched(fdds::DataWriter* writer, int count, double max_s) {
+  return wire::waitMatched(writer, count, max_s, [this] { keepAlive(); });
 }
 
-void RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {
-  wire::waitMatched(reader, count, max_s, [this] { keepAlive(); });
+int RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {
+  return wire::waitMatched(reader, count, max_s, [this] { keepAlive(); });
 }
 
 void RobotLink::hello(const RobotState& s) {

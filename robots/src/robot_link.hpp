@@ -104,9 +104,9 @@ class RobotLink {
   /// or @p count writers match @p reader. A robot says hello once the peers of what it writes or
   /// reads every tick are matched (the convoy for a scout's reports; the world for the convoy's team
   /// poses, the scouts for its reports): those topics are volatile, and the world starts a robot's
-  /// first tick on its hello.
-  void waitMatched(eprosima::fastdds::dds::DataWriter* writer, int count, double max_s);
-  void waitMatched(eprosima::fastdds::dds::DataReader* reader, int count, double max_s);
+  /// first tick on its hello. Returns the count matched.
+  int waitMatched(eprosima::fastdds::dds::DataWriter* writer, int count, double max_s);
+  int waitMatched(eprosima::fastdds::dds::DataReader* reader, int count, double max_s);
   eprosima::fastdds::dds::DataWriter* reportWriter() { return report_w_; }
   /// @brief Announces the robot (pose with HELLO_TICK); keepAlive() repeats it until the next report.
   void hello(const RobotState& s);

@@ -31,6 +31,8 @@ struct Args {
   std::string report_file, picture_file, stats_file, rss_file, map_file, log_dir, sched;
   std::vector<std::string> kills;
   double wall_limit = 600;
+  std::optional<double> wait;
+  std::string discovery = "auto";
   std::optional<std::string> security;
 };
 
@@ -63,6 +65,17 @@ void addOptions(CLI::App& app, Args& a) {
                  "scheduling policy of the processes: batch (default in lockstep: fewer preemptions, more "
                  "throughput) or other (default with --rate: lowest latency)")
       ->check(CLI::IsMember({"batch", "other"}));
+  app.add_option("--discovery", a.discovery,
+                 "DDS discovery: simple (multicast, every participant with every other), server (a "
+                 "fast-discovery-server on 127.0.0.1 that this launcher starts and stops, every process "
+                 "its client, UDP only; ROS_DISCOVERY_SERVER when set), or auto: server above " +
+                     std::to_string(escort::tools::kServerDiscoveryAbove) + " scouts")
+      ->check(CLI::IsMember({"auto", "simple", "server"}))
+      ->capture_default_str();
+  app.add_option("--wait", a.wait,
+                 "seconds every process waits for the others before tick 0 (default: 30, and 1.5 more per "
+                 "scout above 16)")
+      ->check(CLI::PositiveNumber);
   escort::app::addSecurityOption(app, a.security);  // passed on; the launcher itself is the monitor
   app.add_flag("--clean-shm", a.clean_only,
                "only remove the Fast DDS shared-memory files in /dev/shm that no process holds, and exit");
@@ -109,6 +122,8 @@ escort::tools::LaunchOptions launchOptions(Args& a) {
   o.wall_limit_s = a.wall_limit;
   o.strict = a.strict;
   o.quiet = a.quiet;
+  o.discovery = a.discovery;
+  o.wait_s = a.wait;
   escort::wire::enableSecurity(a.security, "monitor");  // checks the key directory before anything starts
   if (const auto& files = escort::wire::securityInUse()) o.security_dir = files->identity_ca.parent_path().string();
   return o;

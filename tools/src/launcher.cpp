@@ -1,7 +1,10 @@
 #include "launcher.hpp"
 
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
 #include <sched.h>
+#include <sys/socket.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -128,7 +131,50 @@ std::set<std::string> shmInUse() {
   return in_use;
 }
 
+// A UDP port on loopback that nobody has bound now (the kernel's choice); 0 when it cannot tell.
+int freeLoopbackPort() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return 0;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  int port = 0;
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0)
+    port = ntohs(a.sin_port);
+  ::close(fd);
+  return port;
+}
+
+// True once some socket is bound to UDP @p port on loopback (the server listens).
+bool loopbackPortBound(int port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return true;  // cannot tell: go on
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool bound = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0;
+  ::close(fd);
+  return bound;
+}
+
+std::optional<fs::path> inPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "/usr/bin:/bin");
+  for (std::string dir; std::getline(dirs, dir, ':');)
+    if (!dir.empty() && access((fs::path(dir) / program).c_str(), X_OK) == 0) return fs::path(dir) / program;
+  return std::nullopt;
+}
+
 }  // namespace
+
+double joinWait(int scouts) { return scouts <= 16 ? 30.0 : 30.0 + 1.5 * (scouts - 16); }
+
+bool serverDiscovery(const std::string& discovery, int scouts) {
+  return discovery == "server" || (discovery == "auto" && scouts > kServerDiscoveryAbove);
+}
 
 // A SIGKILLed process leaves the data-sharing pools behind too, and `fastdds shm clean` does not
 // remove them.
@@ -193,6 +239,10 @@ Launcher::~Launcher() {
       ::kill(c.pid, SIGKILL);
       waitpid(c.pid, nullptr, WNOHANG);
     }
+  if (server_pid_ > 0) {
+    ::kill(server_pid_, SIGKILL);
+    waitpid(server_pid_, nullptr, 0);
+  }
 }
 
 int Launcher::run() {
@@ -200,6 +250,7 @@ int Launcher::run() {
   setScheduling();
   wire::installStopSignals();
   shm_before_ = shmEntries();
+  startDiscoveryServer();
   startAll();
   openMonitor();
   supervise();
@@ -207,6 +258,7 @@ int Launcher::run() {
   stopAll(0, wire::stopRequested() || wall_exceeded_ ? 0ms : 8000ms);
   stopAll(SIGTERM, 5000ms);
   stopAll(SIGKILL, 2000ms);
+  stopDiscoveryServer();
   cleanShm();
   writeRss();
   return result();
@@ -234,6 +286,12 @@ std::vector<std::string> Launcher::commonArgs() const {
   common.insert(common.end(), {"--set", "mission.scouts=" + std::to_string(opt_.scouts)});
   if (opt_.seed) common.insert(common.end(), {"--set", "mission.seed=" + std::to_string(*opt_.seed)});
   if (!opt_.security_dir.empty()) common.insert(common.end(), {"--security", opt_.security_dir});
+  const double wait = opt_.wait_s.value_or(joinWait(opt_.scouts));
+  if (wait != 30.0) {  // 30 s: every process's own default
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", wait);
+    common.insert(common.end(), {"--wait", text});
+  }
   return common;
 }
 
@@ -258,6 +316,52 @@ void Launcher::start(Role role, int id, std::vector<std::string> args) {
   c.pid = spawn(args, c.log);
   if (!opt_.quiet) std::printf("started %-16s pid %d\n", name.c_str(), c.pid);
   children_.push_back(c);
+}
+
+// Simple discovery costs every pair of participants its announcements and endpoint exchange: at
+// 64 scouts on 2 cores the team never got to tick 0. A server on loopback makes it one exchange per
+// participant. Over UDP only: at 64 on shared memory no report reached the convoy in 5 s.
+void Launcher::startDiscoveryServer() {
+  if (!serverDiscovery(opt_.discovery, opt_.scouts)) return;
+  if (const char* given = std::getenv("ROS_DISCOVERY_SERVER"); given && *given) {
+    if (!opt_.quiet) std::printf("discovery server %s (ROS_DISCOVERY_SERVER)\n", given);
+    return;
+  }
+  const auto exe = inPath("fast-discovery-server");
+  if (!exe) throw Error("--discovery server: fast-discovery-server (Fast DDS's tools) is not in PATH; use --discovery simple");
+  const int port = freeLoopbackPort();
+  if (port == 0) throw Error("--discovery server: no free UDP port on 127.0.0.1");
+  server_pid_ = spawn({exe->string(), "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)},
+                      opt_.logs / "fast-discovery-server.log");
+  const auto until = SteadyClock::now() + 5s;
+  while (!loopbackPortBound(port)) {
+    int status = 0;
+    if (waitpid(server_pid_, &status, WNOHANG) == server_pid_) {
+      server_pid_ = -1;
+      throw Error("fast-discovery-server " + describe(status) + "; see " + (opt_.logs / "fast-discovery-server.log").string());
+    }
+    if (SteadyClock::now() > until) throw Error("fast-discovery-server did not listen on 127.0.0.1:" + std::to_string(port) + " in 5 s");
+    std::this_thread::sleep_for(20ms);
+  }
+  const std::string where = "127.0.0.1:" + std::to_string(port);
+  ::setenv("ROS_DISCOVERY_SERVER", where.c_str(), 1);  // Fast DDS makes every participant its client
+  if (const char* t = std::getenv("ESCORT_TRANSPORT"); !t || !*t) ::setenv("ESCORT_TRANSPORT", "udp", 1);
+  if (!opt_.quiet) std::printf("discovery server on %s (pid %d), UDP only\n", where.c_str(), server_pid_);
+}
+
+void Launcher::stopDiscoveryServer() {
+  if (server_pid_ <= 0) return;
+  ::kill(server_pid_, SIGTERM);
+  const auto until = SteadyClock::now() + 2s;
+  while (waitpid(server_pid_, nullptr, WNOHANG) != server_pid_) {
+    if (SteadyClock::now() > until) {
+      ::kill(server_pid_, SIGKILL);
+      waitpid(server_pid_, nullptr, 0);
+      break;
+    }
+    std::this_thread::sleep_for(20ms);
+  }
+  server_pid_ = -1;
 }
 
 void Launcher::startAll() {

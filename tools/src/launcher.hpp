@@ -34,8 +34,20 @@ struct LaunchOptions {
   double wall_limit_s = 600;                                 ///< seconds the whole mission may take
   bool strict = false;                                       ///< exit 1 on any robot's death, goal or not
   std::string security_dir;                                  ///< --security, passed on; empty: none
+  std::string discovery = "auto";                            ///< "auto", "simple" or "server"
+  std::optional<double> wait_s;                              ///< --wait for every process; empty: joinWait()
   bool quiet = false;
 };
+
+/// @brief Teams larger than this get a discovery server with --discovery auto.
+inline constexpr int kServerDiscoveryAbove = 32;
+
+/// @brief The seconds every process waits for the others before tick 0 for a team of @p scouts:
+/// 30 up to 16 scouts, then 1.5 more per scout (a 64-scout team joins in 30-60 s on 2 cores).
+double joinWait(int scouts);
+
+/// @brief Whether @p discovery ("auto", "simple", "server") means a discovery server for @p scouts.
+bool serverDiscovery(const std::string& discovery, int scouts);
 
 /// @brief The part a process plays in the mission.
 enum class Role { WORLD, CONVOY, SCOUT };
@@ -77,6 +89,10 @@ class Launcher {
   std::vector<std::string> worldArgs() const;
   void start(Role role, int id, std::vector<std::string> args);
   void startAll();
+  /// @brief With serverDiscovery(): starts fast-discovery-server on loopback and points every
+  /// process (this one's monitor too) at it, over UDP only.
+  void startDiscoveryServer();
+  void stopDiscoveryServer();
   /// @brief The process playing @p role (scout @p id); nullptr when there is none.
   Child* find(Role role, int id = 0);
   const Child* find(Role role, int id = 0) const;
@@ -103,6 +119,7 @@ class Launcher {
   std::filesystem::path bin_;  // where escort-world, escort-convoy and escort-scout are
   std::set<std::string> shm_before_;
   std::vector<Child> children_;
+  pid_t server_pid_ = -1;  // our fast-discovery-server, when running
   std::unique_ptr<wire::Participant> monitor_;  // only for progress lines and scheduled kills
   eprosima::fastdds::dds::DataReader* status_r_ = nullptr;
   long tick_ = -1;              // the mission's last tick seen on escort/status
