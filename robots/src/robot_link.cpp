@@ -28,6 +28,7 @@ RobotLink::RobotLink(int domain, int robot_id, double wait_s, bool reports, doub
   clock_r_ = p.reader(p.topic<msg::ClockPubSubType>(wire::topic::kClock));
   pose_w_ = p.writer(p.topic<msg::RobotPosePubSubType>(wire::topic::kPose));
   if (reports) report_w_ = p.writer(p.topic<msg::ReportPubSubType>(wire::topic::kReport));
+  reannounce_ = std::make_unique<wire::ReannounceWhileStalled>(p, me_);
   started_ = last_assert_ = SteadyClock::now();
 }
 
@@ -153,6 +154,8 @@ void RobotLink::waitEvent(std::unique_lock<std::mutex>& held, double seconds) {
 }
 
 void RobotLink::keepAlive() {
+  // No world's terrain, or nobody hears this robot's pose: the server may have lost our endpoints.
+  reannounce_->poll([this] { return wire::matchedWriters(terrain_r_) == 0 || wire::matchedReaders(pose_w_) == 0; });
   const auto now = SteadyClock::now();
   if (now - last_assert_ > wire::timing::kKeepAlive) {
     if (have_pose_)

@@ -155,6 +155,7 @@ class RobotLink {
 
   int id_;
   std::string me_;  // the program's name in messages
+  std::unique_ptr<wire::ReannounceWhileStalled> reannounce_;  // made once participant_ has its endpoints
   double wait_s_, clock_timeout_s_;
   std::uint64_t mission_digest_ = 0;  // of the world's configuration adopted
   wire::Limits limits_;

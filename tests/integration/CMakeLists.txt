@@ -27,6 +27,7 @@ escort_add_process_test(test_exit_codes 66 RUN_SERIAL TRUE)
 escort_add_process_test(test_mission_config 130 RUN_SERIAL TRUE)
 escort_add_process_test(test_convoy_restart 132 RUN_SERIAL TRUE)
 escort_add_process_test(test_shm_spy 156 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+escort_add_process_test(test_launch_discovery 154 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 # Record, replay and the viewer (issue 16): domains 180-189.
 escort_add_process_test(test_record_replay 180 RUN_SERIAL TRUE)
 escort_add_process_test(test_view 182 RUN_SERIAL TRUE)

@@ -346,6 +346,9 @@ void Launcher::startDiscoveryServer() {
   const std::string where = "127.0.0.1:" + std::to_string(port);
   ::setenv("ROS_DISCOVERY_SERVER", where.c_str(), 1);  // Fast DDS makes every participant its client
   if (const char* t = std::getenv("ESCORT_TRANSPORT"); !t || !*t) ::setenv("ESCORT_TRANSPORT", "udp", 1);
+  // The server drops a client it has not heard for a lease: at 1 s and load 30 it dropped the convoy
+  // and scouts over and over. The world sees deaths by the pose topic's own 1 s liveliness.
+  ::setenv("ESCORT_LEASE", std::to_string(kServerLeaseS).c_str(), 0);
   if (!opt_.quiet) std::printf("discovery server on %s (pid %d), UDP only\n", where.c_str(), server_pid_);
 }
 

@@ -41,6 +41,8 @@ struct LaunchOptions {
 
 /// @brief Teams larger than this get a discovery server with --discovery auto.
 inline constexpr int kServerDiscoveryAbove = 32;
+/// @brief The participants' lease (ESCORT_LEASE) with the launcher's discovery server, seconds.
+inline constexpr int kServerLeaseS = 8;
 
 /// @brief The seconds every process waits for the others before tick 0 for a team of @p scouts:
 /// 30 up to 16 scouts, then 1.5 more per scout (a 64-scout team joins in 30-60 s on 2 cores).

@@ -268,6 +268,7 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   belief_ = std::make_unique<BeliefRecord>(p);
   pose_r_ = p.reader(p.topic<msg::RobotPosePubSubType>(wire::topic::kPose), &watch_,
                      fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
+  reannounce_ = std::make_unique<wire::ReannounceWhileStalled>(p, "escort-world");
 }
 
 WorldApp::~WorldApp() = default;
@@ -414,6 +415,8 @@ bool WorldApp::waitForTeam() {
   int last_count = -1;
   while (!wire::stopRequested()) {
     watch_.wait(0.05);
+    // No robot's terrain reader, or no robot's pose writer, matched: the server may have lost ours.
+    reannounce_->poll([this] { return wire::matchedReaders(terrain_w_) == 0 || wire::matchedWriters(pose_r_) == 0; });
     drainPoses(0, nullptr, nullptr);
     dropDead();
     const int scouts = static_cast<int>(

@@ -189,6 +189,7 @@ class WorldApp {
   PoseInbox watch_;
   std::unique_ptr<wire::Participant> participant_;
   std::unique_ptr<BeliefRecord> belief_;  // after the participant: gone before it
+  std::unique_ptr<wire::ReannounceWhileStalled> reannounce_;  // made once the participant has its endpoints
   eprosima::fastdds::dds::DataWriter *clock_w_ = nullptr, *terrain_w_ = nullptr, *intruders_w_ = nullptr,
                                      *status_w_ = nullptr, *mission_w_ = nullptr;
   eprosima::fastdds::dds::DataReader *pose_r_ = nullptr, *team_r_ = nullptr, *report_r_ = nullptr, *plan_r_ = nullptr;

@@ -165,6 +165,20 @@ void applyParticipantExtras(DomainParticipantQos& qos) {
 }
 }  // namespace
 
+// ESCORT_LEASE=S (escort-launch sets it with its discovery server): the participant lease instead of the profile's.
+static void applyLease(DomainParticipantQos& qos) {
+  const char* env = std::getenv("ESCORT_LEASE");
+  if (!env || !*env) return;
+  char* end = nullptr;
+  const double lease = std::strtod(env, &end);
+  if (*end != '\0' || !(lease >= 1 && lease <= 300))
+    throw UsageError(std::string("ESCORT_LEASE='") + env + "': expected seconds in [1, 300]");
+  // Announcements four times a lease, as with the profile's 1 s and 0.25 s.
+  auto& d = qos.wire_protocol().builtin.discovery_config;
+  d.leaseDuration = eprosima::fastrtps::Duration_t(lease);
+  d.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(lease / 4);
+}
+
 void useParticipantProfileFile(const std::string& file) {
   loadProfiles();
   std::ifstream in(file);
@@ -345,6 +359,7 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
   DomainParticipantQos qos;
   check(factory->get_participant_qos_from_profile(profile, qos), "reading participant profile " + profile);
   applyParticipantExtras(qos);
+  applyLease(qos);
   qos.name(name);
   if (qos.wire_protocol().participant_id < 0)  // unless the profile names one
     qos.wire_protocol().participant_id =
@@ -437,6 +452,45 @@ Participant::~Participant() {
                  "deleting participant '" + name + "'");
       },
       teardownLimit(matched), "deleting participant '" + name + "'");
+}
+
+int Participant::reannounce() {
+  int n = 0;
+  std::vector<DataWriter*> writers;
+  if (publisher_->get_datawriters(writers))
+    for (auto* w : writers) n += okOrWarn(w->set_qos(w->get_qos()), "announcing the writer on " + w->get_topic()->get_name() + " again");
+  std::vector<DataReader*> readers;
+  if (okOrWarn(subscriber_->get_datareaders(readers), "listing the readers to announce them again"))
+    for (auto* r : readers)
+      n += okOrWarn(r->set_qos(r->get_qos()), "announcing the reader on " + r->get_topicdescription()->get_name() + " again");
+  return n;
+}
+
+bool discoveryServerInUse() {
+  const char* env = std::getenv("ROS_DISCOVERY_SERVER");
+  return env && *env;
+}
+
+ReannounceWhileStalled::ReannounceWhileStalled(Participant& p, std::string who, double period_s)
+    : participant_(p),
+      who_(std::move(who)),
+      period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s))),
+      on_(discoveryServerInUse()) {}
+
+void ReannounceWhileStalled::poll(const std::function<bool()>& stalled) {
+  if (!on_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (!stalled()) {
+    since_ = {};
+    return;
+  }
+  if (since_ == std::chrono::steady_clock::time_point{}) since_ = now;
+  if (now - since_ < period_) return;
+  since_ = now;
+  const int n = participant_.reannounce();
+  if (times_++ == 0)
+    std::fprintf(stderr, "%s: no match for %.0f s on the discovery server: announcing its %d endpoints again\n",
+                 who_.c_str(), std::chrono::duration<double>(period_).count(), n);
 }
 
 namespace {

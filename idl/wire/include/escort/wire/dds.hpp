@@ -144,6 +144,12 @@ class Participant {
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   int domain() const { return domain_; }
 
+  /// @brief Announces every reader and writer again (each one's QoS set anew): Fast DDS 2.9's
+  /// discovery server drops the endpoints of a client whose own announcement it has not processed
+  /// yet ("has no associated participant. Skipping", fixed in Fast DDS 2.10.x+), and nobody ever
+  /// matches them. Returns how many endpoints it announced.
+  int reannounce();
+
  private:
   eprosima::fastdds::dds::Topic* makeTopic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);
 
@@ -153,6 +159,27 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+/// @brief True when Fast DDS makes participants clients of a discovery server ($ROS_DISCOVERY_SERVER).
+bool discoveryServerInUse();
+
+/// @brief Calls Participant::reannounce() on a discovery server while @p stalled, at most every
+/// @p period_s, and says so once on stderr as @p who.
+class ReannounceWhileStalled {
+ public:
+  ReannounceWhileStalled(Participant& p, std::string who, double period_s = 5.0);
+  /// @brief Call it often: reannounces when @p stalled() has held for the period (asked only on a
+  /// discovery server).
+  void poll(const std::function<bool()>& stalled);
+
+ private:
+  Participant& participant_;
+  std::string who_;
+  std::chrono::steady_clock::duration period_;
+  std::chrono::steady_clock::time_point since_;
+  bool on_ = false;
+  int times_ = 0;
 };
 
 /// @brief Installs SIGINT/SIGTERM handlers that set a flag (async-signal-safe), once per process.
