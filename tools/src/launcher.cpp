@@ -321,10 +321,20 @@ void Launcher::start(Role role, int id, std::vector<std::string> args) {
 // Simple discovery costs every pair of participants its announcements and endpoint exchange: at
 // 64 scouts on 2 cores the team never got to tick 0. A server on loopback makes it one exchange per
 // participant. Over UDP only: at 64 on shared memory no report reached the convoy in 5 s.
+namespace {
+void clientSettings() {
+  if (const char* t = std::getenv("ESCORT_TRANSPORT"); !t || !*t) ::setenv("ESCORT_TRANSPORT", "udp", 1);
+  // The server drops a client it has not heard for a lease: at 1 s and load 30 it dropped the convoy
+  // and scouts over and over. The world sees deaths by the pose topic's own 1 s liveliness.
+  ::setenv("ESCORT_LEASE", std::to_string(kServerLeaseS).c_str(), 0);
+}
+}  // namespace
+
 void Launcher::startDiscoveryServer() {
   if (!serverDiscovery(opt_.discovery, opt_.scouts)) return;
   if (const char* given = std::getenv("ROS_DISCOVERY_SERVER"); given && *given) {
-    if (!opt_.quiet) std::printf("discovery server %s (ROS_DISCOVERY_SERVER)\n", given);
+    clientSettings();
+    if (!opt_.quiet) std::printf("discovery server %s (ROS_DISCOVERY_SERVER), UDP only\n", given);
     return;
   }
   const auto exe = inPath("fast-discovery-server");
@@ -345,10 +355,7 @@ void Launcher::startDiscoveryServer() {
   }
   const std::string where = "127.0.0.1:" + std::to_string(port);
   ::setenv("ROS_DISCOVERY_SERVER", where.c_str(), 1);  // Fast DDS makes every participant its client
-  if (const char* t = std::getenv("ESCORT_TRANSPORT"); !t || !*t) ::setenv("ESCORT_TRANSPORT", "udp", 1);
-  // The server drops a client it has not heard for a lease: at 1 s and load 30 it dropped the convoy
-  // and scouts over and over. The world sees deaths by the pose topic's own 1 s liveliness.
-  ::setenv("ESCORT_LEASE", std::to_string(kServerLeaseS).c_str(), 0);
+  clientSettings();
   if (!opt_.quiet) std::printf("discovery server on %s (pid %d), UDP only\n", where.c_str(), server_pid_);
 }
 
