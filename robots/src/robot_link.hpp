@@ -104,9 +104,9 @@ class RobotLink {
   /// or @p count writers match @p reader. A robot says hello once the peers of what it writes or
   /// reads every tick are matched (the convoy for a scout's reports; the world for the convoy's team
   /// poses, the scouts for its reports): those topics are volatile, and the world starts a robot's
-  /// first tick on its hello.
-  void waitMatched(eprosima::fastdds::dds::DataWriter* writer, int count, double max_s);
-  void waitMatched(eprosima::fastdds::dds::DataReader* reader, int count, double max_s);
+  /// first tick on its hello. Returns the count matched.
+  int waitMatched(eprosima::fastdds::dds::DataWriter* writer, int count, double max_s);
+  int waitMatched(eprosima::fastdds::dds::DataReader* reader, int count, double max_s);
   eprosima::fastdds::dds::DataWriter* reportWriter() { return report_w_; }
   /// @brief Announces the robot (pose with HELLO_TICK); keepAlive() repeats it until the next report.
   void hello(const RobotState& s);
@@ -160,6 +160,7 @@ class RobotLink {
 
   int id_;
   std::string me_;  // the program's name in messages
+  std::unique_ptr<wire::ReannounceWhileStalled> reannounce_;  // made once participant_ has its endpoints
   double wait_s_, clock_timeout_s_;
   std::uint64_t mission_digest_ = 0;  // of the world's configuration adopted
   wire::Limits limits_;
