@@ -14,15 +14,16 @@ count() {  # count TOPIC writers|readers
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(next((t[sys.argv[3]] for t in d["topics"] if t["topic"]==sys.argv[2]), -1))' \
     "$WORK/list.json" "$1" "$2"
 }
-# topic: writers readers (world without --picture; convoy reads and echoes params)
+# topic: writers readers (world without --picture; convoy reads and echoes params; a robot writes
+# escort/rejections only once it refused a sample)
 for row in "escort/clock 1 3" "escort/terrain 1 3" "escort/intruders 1 0" "escort/status 1 0" "escort/pose 3 2" \
   "escort/report 2 1" "escort/team 1 1" "escort/plan 1 0" "escort/params 1 1" "escort/mission 1 3" \
-  "escort/belief 1 1" "escort/belief_record 1 1"; do
+  "escort/belief 1 1" "escort/belief_record 1 1" "escort/rejections 0 1"; do
   read -r topic w r <<<"$row"
   [[ $(count "$topic" writers) == "$w" && $(count "$topic" readers) == "$r" ]] ||
     fail "$topic: $(count "$topic" writers) writers, $(count "$topic" readers) readers; expected $w, $r: $(cat "$WORK/list.json")"
 done
-(($(jq '.topics | length' "$WORK/list.json") == 12)) || fail "list: not the 12 topics: $(cat "$WORK/list.json")"
+(($(jq '.topics | length' "$WORK/list.json") == 13)) || fail "list: not the 13 topics: $(cat "$WORK/list.json")"
 echo "list: every topic with the expected writers and readers"
 for pid in "$WORLD" "$CONVOY" "${SCOUT[1]}" "${SCOUT[2]}"; do
   python3 - "$WORK/list.json" "$pid" "$(hostname)" <<'PY' || fail "process $pid not listed with its host: $(cat "$WORK/list.json")"

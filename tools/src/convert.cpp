@@ -119,4 +119,11 @@ nlohmann::ordered_json toJson(const msg::BeliefTile& m) {
           {"cells", m.known().size()},    {"known_cells", known}};
 }
 
+nlohmann::ordered_json toJson(const msg::RobotRejections& m) {
+  nlohmann::ordered_json j{{"robot_id", m.robot_id()}};
+  auto& rejected = j["rejected"] = nlohmann::ordered_json::object();
+  for (const auto& r : m.rejected()) rejected[r.topic()][r.reason()] = r.count();
+  return j;
+}
+
 }  // namespace escort::tools

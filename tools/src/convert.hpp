@@ -19,5 +19,6 @@ nlohmann::ordered_json toJson(const msg::Status& m);
 /// the digest and every key with its value (a number or boolean when the text is one)
 nlohmann::ordered_json toJson(const msg::MissionConfig& m);
 nlohmann::ordered_json toJson(const msg::BeliefTile& m);  ///< header and the known-cell count
+nlohmann::ordered_json toJson(const msg::RobotRejections& m);
 
 }  // namespace escort::tools

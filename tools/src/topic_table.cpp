@@ -63,6 +63,7 @@ const std::vector<TopicEntry>& topicTable() {
       entry<m::MissionConfigPubSubType>(t::kMission, "MissionConfig"),
       entry<m::BeliefTilePubSubType>(t::kBelief, "BeliefTile"),
       entry<m::BeliefTilePubSubType>(t::kBeliefRecord, "BeliefTile"),
+      entry<m::RobotRejectionsPubSubType>(t::kRejections, "RobotRejections"),
   };
   return table;
 }
