@@ -79,7 +79,7 @@ test-netns-full: build
 test-scale: build
 	@ESCORT_BIN=$(abspath $(BUILD))/bin ESCORT_DOMAIN=152 SCALE_RUNS=$${SCALE_RUNS:-8} bash tests/scale/test_scale.sh
 
-# The secure missions (issue 17), left out of `make test` while their join stall is open.
+# The DDS Security tests alone (issue 17; `make test` runs them too).
 .PHONY: test-security
 test-security: build
 	@cd $(BUILD) && ctest --output-on-failure -L security $(CTEST_ARGS)

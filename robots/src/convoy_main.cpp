@@ -29,7 +29,9 @@ int main(int argc, char** argv) {
     escort::wire::installStopSignals();
     opt.domain = escort::wire::resolveDomain(domain);
     escort::wire::enableSecurity(security, "convoy");
-    escort::robots::ConvoyApp convoy(config, std::move(origins), opt);
-    return convoy.run();
+    return escort::robots::runJoining("escort-convoy", [&] {
+      escort::robots::ConvoyApp convoy(config, origins, opt);
+      return convoy.run();
+    });
   });
 }

@@ -227,6 +227,7 @@ TerrainMap RobotLink::waitTerrain() {
   };
   while (!wire::stopRequested()) {
     keepAlive();
+    checkHandshake(wire::kWorldParticipantName);
     if (terrain_r_->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000)))
       wire::takeEach<msg::TerrainTile>(terrain_r_, use, bad);
     if (assembler.complete()) return assembler.map();
@@ -254,6 +255,7 @@ Config RobotLink::waitMission() {
   };
   while (!got && !wire::stopRequested()) {
     keepAlive();
+    checkHandshake(wire::kWorldParticipantName);
     wire::takeEach<msg::MissionConfig>(mission_r_, use, bad);
     if (got) break;
     if (SteadyClock::now() - started_ > std::chrono::duration<double>(wait_s_))
@@ -284,6 +286,38 @@ void RobotLink::waitMatched(fdds::DataWriter* writer, int count, double max_s) {
 
 void RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {
   wire::waitMatched(reader, count, max_s, [this] { keepAlive(); });
+}
+
+void RobotLink::checkHandshake(const std::string& peer) const {
+  for (const auto& name : participant_->stalledHandshakes(wire::timing::kHandshakeStall))
+    if (name == peer)
+      throw Rejoin("security: the handshake with " + peer + " has not completed in " +
+                   std::to_string(wire::timing::kHandshakeStall.count() / 1000) + " s");
+}
+
+void RobotLink::settleHandshake(const std::string& peer) {
+  const auto pending = [&] {
+    for (const auto& name : participant_->stalledHandshakes(std::chrono::milliseconds(0)))
+      if (name == peer) return true;
+    return false;
+  };
+  while (pending() && !wire::stopRequested()) {
+    checkHandshake(peer);
+    keepAlive();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+int runJoining(const char* me, const std::function<int()>& make_and_run) {
+  for (int attempt = 1;; ++attempt) {
+    try {
+      return make_and_run();
+    } catch (const Rejoin& e) {
+      if (attempt >= wire::timing::kMaxJoins) throw;
+      std::fprintf(stderr, "%s: %s; joining again with a new participant (attempt %d of %d)\n", me, e.what(),
+                   attempt + 1, wire::timing::kMaxJoins);
+    }
+  }
 }
 
 void RobotLink::hello(const RobotState& s) {

@@ -39,6 +39,19 @@ class WorldLost : public Error {
   using Error::Error;
 };
 
+/// @brief Before its hello, the robot's handshake with a peer it needs (the world, or a scout's
+/// convoy) has stalled (wire::timing::kHandshakeStall, security on): the robot's main() makes the
+/// robot again with a new participant, whose handshakes start afresh.
+class Rejoin : public Error {
+ public:
+  using Error::Error;
+};
+
+/// @brief Runs the robot @p make_and_run makes and runs (a fresh one each time) until it ends other
+/// than by Rejoin, at most wire::timing::kMaxJoins times; returns its exit code.
+/// @throws Rejoin after the last attempt.
+int runJoining(const char* me, const std::function<int()>& make_and_run);
+
 /// @brief Writes @p sample on @p writer. @throws Error naming the topic when the write fails (the
 /// sample is lost).
 void publish(eprosima::fastdds::dds::DataWriter* writer, void* sample);
@@ -107,6 +120,11 @@ class RobotLink {
   /// first tick on its hello.
   void waitMatched(eprosima::fastdds::dds::DataWriter* writer, int count, double max_s);
   void waitMatched(eprosima::fastdds::dds::DataReader* reader, int count, double max_s);
+  /// @brief With security on: waits (asserting liveliness) while the participant named @p peer is
+  /// discovered but not yet authenticated. @throws Rejoin once that has lasted kHandshakeStall.
+  void settleHandshake(const std::string& peer);
+  /// @throws Rejoin when the handshake with @p peer has stalled (see settleHandshake()).
+  void checkHandshake(const std::string& peer) const;
   eprosima::fastdds::dds::DataWriter* reportWriter() { return report_w_; }
   /// @brief Announces the robot (pose with HELLO_TICK); keepAlive() repeats it until the next report.
   void hello(const RobotState& s);

@@ -5,6 +5,7 @@
 
 #include "escort/app/cli.hpp"
 #include "escort/wire/convert.hpp"
+#include "escort/wire/watch.hpp"
 
 namespace escort::robots {
 
@@ -47,7 +48,8 @@ void ScoutApp::start() {
   brain_ =
       std::make_unique<ScoutBrain>(id, initialScoutPose(map_, id, team_size_), params_, map_.width(), map_.height());
   state_ = {id, brain_->pose(), Behaviour::NONE};
-  link_.waitMatched(link_.reportWriter(), 1, 3.0);  // the convoy
+  link_.settleHandshake(wire::robotParticipantName(kConvoyId));  // security: no match before it
+  link_.waitMatched(link_.reportWriter(), 1, 3.0);              // the convoy
   link_.hello(state_);
   std::fprintf(stderr, "%s: terrain %d x %d received, announced\n", me_.c_str(), map_.width(), map_.height());
 }
@@ -55,13 +57,17 @@ void ScoutApp::start() {
 // This thread keeps the pose written (liveliness, repeated hellos) and watches the world.
 void ScoutApp::mainLoop() {
   while (!stopping()) {
+    bool idle = false;
     {
       auto held = link_.lock();
       link_.waitEvent(held, 0.1);
       if (finished_) break;
       link_.keepAlive();  // under the lock: it rewrites the pose the handler last set
+      idle = !joined_;
     }
     link_.checkWorld();
+    // A convoy that came (back) late may be stuck in its handshake with this scout: no report would reach it.
+    if (idle) link_.checkHandshake(wire::robotParticipantName(kConvoyId));
   }
 }
 

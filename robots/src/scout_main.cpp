@@ -4,6 +4,7 @@
 #include "escort/app/cli.hpp"
 #include "escort/wire/dds.hpp"
 #include "escort/wire/security.hpp"
+#include "escort/wire/watch.hpp"
 #include "scout_app.hpp"
 
 int main(int argc, char** argv) {
@@ -28,7 +29,10 @@ int main(int argc, char** argv) {
     escort::wire::installStopSignals();
     opt.domain = escort::wire::resolveDomain(domain);
     escort::wire::enableSecurity(security, escort::wire::robotIdentity(opt.id));
-    escort::robots::ScoutApp scout(config, std::move(origins), opt);
-    return scout.run();
+    const auto me = escort::wire::robotParticipantName(opt.id);
+    return escort::robots::runJoining(me.c_str(), [&] {
+      escort::robots::ScoutApp scout(config, origins, opt);
+      return scout.run();
+    });
   });
 }

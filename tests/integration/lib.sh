@@ -77,16 +77,11 @@ udp_ports() {  # udp_ports PID: the UDP ports PID has bound (its participant's u
 
 has_participant() { [[ -n $(udp_ports "$1") ]]; }  # has_participant PID: PID's DDS participant is up
 
-# secure_launch REPORT LOGS LAUNCHLOG ARGS...: escort-launch ARGS; on a failure, says so and runs it
-# once more (the secure-join stall of issue 17, still open); fails if the second run fails too.
+# secure_launch REPORT LOGS LAUNCHLOG ARGS...: escort-launch ARGS with a 120 s bound, once: a secure
+# join that stalls fails the test (issue 17: robots now join again when a handshake sticks).
 secure_launch() {
-  local report=$1 logs=$2 log=$3 attempt
+  local report=$1 logs=$2 log=$3
   shift 3
-  for attempt in 1 2; do
-    rm -rf "$logs"
-    timeout -k 10 120 "$BIN/escort-launch" "$@" --report "$report" --logs "$logs" >"$log" 2>&1 && return 0
-    echo "KNOWN DEFECT (issue 17): secure mission attempt $attempt failed: $(tail -n 3 "$log" | tr '\n' ' ')"
-    cp "$log" "$log.attempt$attempt"
-  done
-  return 1
+  rm -rf "$logs"
+  timeout -k 10 120 "$BIN/escort-launch" "$@" --report "$report" --logs "$logs" >"$log" 2>&1
 }

@@ -11,10 +11,7 @@ set_tests_properties(test_security_keys PROPERTIES ENVIRONMENT "${env};ESCORT_DO
   TIMEOUT 300 LABELS security)
 add_test(NAME test_security_mission COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_secure_mission.sh)
 set_tests_properties(test_security_mission PROPERTIES ENVIRONMENT "${env};ESCORT_DOMAIN=161"
-  TIMEOUT 600 LABELS "security;known_defect" RUN_SERIAL TRUE)
+  TIMEOUT 600 LABELS security RUN_SERIAL TRUE)
 add_test(NAME test_security_outsiders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_outsiders.sh)
 set_tests_properties(test_security_outsiders PROPERTIES ENVIRONMENT "${env};ESCORT_DOMAIN=163"
-  TIMEOUT 900 LABELS "security;known_defect" RUN_SERIAL TRUE)
-# known_defect: secure lockstep missions still stall at times (a robot gets no terrain, or one scout
-# never acts: issue 17's open defect); `make test` leaves them out until it is fixed, `make
-# test-security` runs them.
+  TIMEOUT 900 LABELS security RUN_SERIAL TRUE)

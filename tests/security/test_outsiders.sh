@@ -52,9 +52,8 @@ outsider otherca --security "$WORK/other" --identity scout-1
 outsider denied --security "$K" --identity intruder --governance "$WORK/lax.p7s"
 outsider scout --security "$K" --identity scout-1 --write escort/clock
 sleep 3
-# One retry for the open secure-join stall of issue 17 (see test_secure_mission.sh), said out loud.
 secure_launch "$WORK/secure.json" "$WORK/logs" "$WORK/launch.log" "${MISSION[@]}" --security "$K" ||
-  fail "the secure mission failed twice: $(tail -n 20 "$WORK/launch.log")"
+  fail "the secure mission failed: $(tail -n 20 "$WORK/launch.log")"
 finish nocert otherca denied scout
 for n in nocert otherca denied scout; do echo "$n: $(cat "$WORK/$n.json")"; done
 for n in nocert otherca denied; do  # (scout-1's identity may read, and its pose writer match: it is a scout)

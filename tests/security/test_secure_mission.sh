@@ -9,10 +9,8 @@ MISSION=(--scouts 3 --seed 2)
 "${ESCORT_SOURCE_DIR:?}/scripts/escort-pki" init "$K" --scouts 3 >"$WORK/pki.log" || fail "escort-pki: $(cat "$WORK/pki.log")"
 
 "$BIN/escort-sim" -q "${MISSION[@]}" --report "$WORK/sim.json" >/dev/null || fail "escort-sim"
-# A secure join sometimes stalls (a robot gets no terrain, or one scout never acts: the open defect
-# of issue 17, see README "Security"): one retry, said out loud; a second failure fails the test.
 secure_launch "$WORK/secure.json" "$WORK/logs" "$WORK/launch.log" "${MISSION[@]}" --security "$K" ||
-  fail "the secure mission failed twice: $(tail -n 20 "$WORK/launch.log")"
+  fail "the secure mission failed: $(tail -n 20 "$WORK/launch.log")"
 diff "$WORK/sim.json" "$WORK/secure.json" || fail "the secure mission's report is not escort-sim's"
 echo "secure mission: identical to escort-sim ($(grep -o '"trajectory_digest": "[0-9a-f]*"' "$WORK/secure.json"))"
 for p in world convoy scout-1; do

@@ -248,7 +248,7 @@ WorldApp::WorldApp(const Config& config, TerrainMap map, WorldOptions options)
   // missions take late joiners of any id the schema allows.
   if (!opt_.rate_hz) limits_.max_robot_id = params_.scouts;
   watch_.setLimits(limits_);
-  participant_ = std::make_unique<wire::Participant>(opt_.domain, "escort-world", &watch_);
+  participant_ = std::make_unique<wire::Participant>(opt_.domain, wire::kWorldParticipantName, &watch_);
   auto& p = *participant_;
   clock_w_ = p.writer(p.topic<msg::ClockPubSubType>(wire::topic::kClock));
   terrain_w_ = p.writer(p.topic<msg::TerrainTilePubSubType>(wire::topic::kTerrain));

@@ -253,6 +253,11 @@ class SecurityLog : public DomainParticipantListener {
   void onParticipantAuthentication(DomainParticipant* p,
                                    eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
     using A = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+    {
+      std::lock_guard lock(mutex_);
+      pending_.erase(info.guid.guidPrefix);
+      if (info.status == A::AUTHORIZED_PARTICIPANT) authorized_.insert(info.guid.guidPrefix);
+    }
     if (info.status == A::UNAUTHORIZED_PARTICIPANT) {
       std::lock_guard lock(mutex_);
       if (refused_.insert(info.guid.guidPrefix).second) {
@@ -269,6 +274,17 @@ class SecurityLog : public DomainParticipantListener {
 
   // The application's listener sees every other callback as if it were the participant's own.
   void on_participant_discovery(DomainParticipant* p, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& i) override {
+    using D = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    {
+      std::lock_guard lock(mutex_);
+      const auto& prefix = i.info.m_guid.guidPrefix;
+      if (i.status == D::DISCOVERED_PARTICIPANT && !authorized_.count(prefix))
+        pending_.emplace(prefix, Pending{i.info.m_participantName.to_string(), std::chrono::steady_clock::now()});
+      else if (i.status == D::REMOVED_PARTICIPANT || i.status == D::DROPPED_PARTICIPANT) {
+        pending_.erase(prefix);
+        authorized_.erase(prefix);
+      }
+    }
     if (app_) app_->on_participant_discovery(p, std::move(i));
   }
   void on_subscriber_discovery(DomainParticipant* p, eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& i) override {
@@ -311,11 +327,26 @@ class SecurityLog : public DomainParticipantListener {
     if (app_) app_->on_inconsistent_topic(t, s);
   }
 
+  std::vector<std::string> stalledHandshakes(std::chrono::milliseconds older_than) {
+    const auto now = std::chrono::steady_clock::now();
+    std::lock_guard lock(mutex_);
+    std::vector<std::string> names;
+    for (const auto& [prefix, p] : pending_)
+      if (now - p.since > older_than) names.push_back(p.name);
+    return names;
+  }
+
  private:
+  struct Pending {
+    std::string name;  // its SPDP name: unauthenticated, so a claim only
+    std::chrono::steady_clock::time_point since;
+  };
   std::string name_;
   DomainParticipantListener* app_;
   std::mutex mutex_;
   std::set<eprosima::fastrtps::rtps::GuidPrefix_t> refused_;
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> authorized_;
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, Pending> pending_;  // discovered, not yet authenticated
 };
 }  // namespace detail
 
@@ -381,6 +412,10 @@ Participant::Participant(int domain, const std::string& name, DomainParticipantL
   publisher_ = participant_->create_publisher(PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw Error("DDS: cannot create publisher/subscriber for '" + name + "'");
+}
+
+std::vector<std::string> Participant::stalledHandshakes(std::chrono::milliseconds older_than) const {
+  return security_log_ ? security_log_->stalledHandshakes(older_than) : std::vector<std::string>{};
 }
 
 std::chrono::milliseconds teardownLimit(int matched_endpoints) {

@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "escort/wire/guarded.hpp"
 
@@ -143,6 +144,12 @@ class Participant {
 
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   int domain() const { return domain_; }
+
+  /// @brief With security on, the names (as they announce themselves) of the participants
+  /// discovered more than @p older_than ago whose authentication has neither succeeded nor failed:
+  /// Fast DDS 2.9 can leave a pair's PKI-DH handshake stuck for good (docs/performance.md), and then
+  /// no endpoint of the pair ever matches. Empty without security.
+  std::vector<std::string> stalledHandshakes(std::chrono::milliseconds older_than) const;
 
  private:
   eprosima::fastdds::dds::Topic* makeTopic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);

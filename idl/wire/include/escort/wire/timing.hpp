@@ -23,6 +23,13 @@ inline constexpr milliseconds kConvoyGrace{5000};
 /// @brief escort/clock's writer keeps samples this long for late repairs (disablePositiveAcks duration).
 inline constexpr milliseconds kClockKeepDuration{2000};
 
+/// @brief With security on, a robot that has discovered the world or the convoy but not
+/// authenticated it for this long before its hello takes the handshake for stuck (Fast DDS 2.9 never
+/// completes some under load) and joins again with a new participant.
+inline constexpr milliseconds kHandshakeStall{8000};
+/// @brief How many participants a robot tries before it gives up on a stuck handshake (exit 1).
+inline constexpr int kMaxJoins = 4;
+
 static_assert(kKeepAlive < kPoseLiveliness, "an idle robot must re-assert its liveliness before its lease ends");
 static_assert(kLeaseAnnouncement * 2 <= kParticipantLease, "announce at least twice per lease");
 static_assert(kPoseLiveliness <= kPoseDeadline, "liveliness is the first to notice a silent robot");

@@ -14,6 +14,8 @@
 
 namespace escort::wire {
 
+/// @brief The world's participant name.
+inline constexpr const char* kWorldParticipantName = "escort-world";
 /// @brief Participant names of escort's processes: "escort-convoy", "escort-scout-<id>", ...
 std::string robotParticipantName(int robot_id);
 /// @brief The robot id of a participant name, or -1.
