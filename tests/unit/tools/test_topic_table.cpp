@@ -69,6 +69,7 @@ std::map<std::string, std::function<escort::tools::CdrBytes()>> examples() {
   add(m::StatusPubSubType(), cdrOfDefault<m::StatusPubSubType>);
   add(m::MissionConfigPubSubType(), cdrOfDefault<m::MissionConfigPubSubType>);
   add(m::BeliefTilePubSubType(), cdrOfDefault<m::BeliefTilePubSubType>);
+  add(m::RobotRejectionsPubSubType(), cdrOfDefault<m::RobotRejectionsPubSubType>);
   return e;
 }
 
