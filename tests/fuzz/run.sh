@@ -13,7 +13,7 @@ src=${ESCORT_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
 build=${ESCORT_FUZZ_BUILD:-$src/build/fuzz}
 time_per=${FUZZ_TIME:-10}
 jobs=${FUZZ_JOBS:-2}
-all="pose clock intruders terrain report team plan params status config map_png"
+all="pose clock intruders terrain report team plan params status mission belief rejections config map_png"
 targets=${FUZZ_TARGETS:-$all}
 
 cxx=${FUZZ_CXX:-clang++}
