@@ -282,6 +282,7 @@ int main(int argc, char** argv) {
   for (int r = 0; r < o.runs; ++r) {
     runDds(bin, work, o.domain, r, o.runs, s);
     if (o.security) runSecure(bin, work, keys, o.domain + 2, r, s);
+    if (!o.spy.empty()) runWithSpy(bin, work, o.domain + 4, o.spy, s);
   }
   const Big b = o.big ? run32(bin, work, o.domain + 1) : Big{};
 
