@@ -178,15 +178,7 @@ void RobotLink::publishRejections() {
     rejections_w_ = p.writer(p.topic<msg::RobotRejectionsPubSubType>(wire::topic::kRejections));
   msg::RobotRejections m;
   m.robot_id(id_);
-  for (const auto& [topic, reasons] : rejections_.snapshot())
-    for (const auto& [reason, n] : reasons) {
-      if (m.rejected().size() >= 32) break;  // the IDL bound
-      msg::Rejection r;
-      r.topic(topic.substr(0, 32));
-      r.reason(reason.substr(0, 32));
-      r.count(static_cast<unsigned long long>(n));
-      m.rejected().push_back(std::move(r));
-    }
+  m.rejected(wire::toRejectionMsgs(rejections_.snapshot()));
   if (rejections_w_->write(&m))
     rejections_sent_ = total;
   else

@@ -471,6 +471,25 @@ void forgedMission(Rogue& r, const char* name, long count) {
   sent(name, count, "mission configuration with weights.distance_transform=7, mission.seed=99 (transient local)");
 }
 
+// A roster scout's rejection counts from an outsider: the world must count it and keep them out.
+void forgedRejections(Rogue& r, const char* name, long count) {
+  auto* w = r.writer<msg::RobotRejectionsPubSubType>(wire::topic::kRejections, 0);
+  const auto scouts = rosterScouts(r.running(20));
+  if (scouts.empty()) throw escort::Error("no scouts in the roster");
+  msg::RobotRejections m;
+  m.robot_id(scouts.front());
+  msg::Rejection e;
+  e.topic("escort/clock");
+  e.reason("wrong_writer");
+  e.count(999);
+  m.rejected().push_back(e);
+  for (long i = 0; i < count; ++i) {
+    write(w, &m);
+    std::this_thread::sleep_for(200ms);  // past the world's 100 ms status cadence: each one taken
+  }
+  sent(name, count, "rejection counts of scout " + std::to_string(scouts.front()) + " (999 forged clocks)");
+}
+
 struct Attack {
   const char* name;
   const char* what;
@@ -497,6 +516,7 @@ const std::vector<Attack>& attacks() {
       {"duplicate_scout_hello", "a second scout with a live scout's id", 1, false, duplicateScoutHello},
       {"fake_hellos", "hellos of scouts that never act", 3, false, fakeHellos},
       {"forged_mission", "a valid-looking mission configuration from an outsider", 1, true, forgedMission},
+      {"forged_rejections", "a roster scout's rejection counts from an outsider", 3, false, forgedRejections},
   };
   return all;
 }

@@ -9,7 +9,7 @@ source "$(dirname "$0")/../integration/lib.sh"
 # One case each: the attacks of issue 14 (escort-rogue --list has them all, this list must too).
 ATTACKS=(bad_bool_clock huge_tick_clock nan_pose_clock nan_team team_at_goal tile_wrap tile_huge_map
   forged_reports future_reports long_plan bad_params max_revision stolen_pose duplicate_scout_hello fake_hellos
-  forged_mission)
+  forged_mission forged_rejections)
 EARLY=" tile_wrap tile_huge_map forged_mission "  # sent before the mission starts: the robots join after them
 read -r -a RUN <<<"${ESCORT_ROGUE_ATTACKS:-${ATTACKS[*]}}"
 TIMEOUT=${ESCORT_ROGUE_TIMEOUT:-60}
@@ -79,6 +79,10 @@ for i in "${!ATTACKS[@]}"; do
   elif ! rejected "$WORK/$attack.json" | grep -qE ': [1-9][0-9]*'; then
     # Every process's rejections reach the report: the world's own, the robots' as TOPIC@ROBOT.
     problems+=("no rejection in the report")
+  elif [[ $attack == forged_rejections ]] &&
+    ! jq -e '(.rejected["escort/rejections"].wrong_writer // 0) > 0 and (any(.rejected[][]; . == 999) | not)' \
+      "$WORK/$attack.json" >/dev/null; then
+    problems+=("the forged counts were taken or not counted: $(jq -c .rejected "$WORK/$attack.json")")
   fi
   if ((${#problems[@]})); then
     result[$attack]=$(IFS='|'; echo "${problems[*]}")

@@ -44,29 +44,34 @@ for h in "${hosts[@]}"; do
   n=$((n + 1))
 done
 export ESCORT_TRANSPORT=udp
-on() { local h=$1; shift; ip netns exec "$tag-$h" "$@"; }
+# For `start NAME on HOST CMD...` only: exec, so that the PID start records is the program's.
+on() { local h=$1; shift; exec ip netns exec "$tag-$h" "$@"; }
 
 # Only the world gets the mission's options: the robots adopt its escort/mission.
 MISSION=(--seed 3 --scouts 3 --set weights.distance_transform=2)
 "$BIN/escort-sim" -q "${MISSION[@]}" --report "$WORK/sim.json" >/dev/null
-start world ip netns exec "$tag-world" "$BIN/escort-world" "${MISSION[@]}" --report "$WORK/net.json" --wait 60
-world=${PIDS[-1]}
-start convoy ip netns exec "$tag-convoy" "$BIN/escort-convoy" --wait 60
-for id in 1 2 3; do
-  start "scout$id" ip netns exec "$tag-scouts" "$BIN/escort-scout" --id "$id" --wait 60
-done
-rc=0; wait_pid "$world" 300 || rc=$?
-((rc == 0)) || fail "escort-world exited $rc"
-diff "$WORK/sim.json" "$WORK/net.json" || fail "the report across hosts differs from the one-process run"
+three_hosts() {  # three_hosts PREFIX REPORT: MISSION by hand on the world's, convoy's and scouts' hosts
+  local p=$1 report=$2 rc=0
+  start "${p}world" on world "$BIN/escort-world" "${MISSION[@]}" --report "$report" --wait 60
+  local world=${PIDS[-1]}
+  start "${p}convoy" on convoy "$BIN/escort-convoy" --wait 60
+  for id in 1 2 3; do
+    start "${p}scout$id" on scouts "$BIN/escort-scout" --id "$id" --wait 60
+  done
+  wait_pid "$world" 300 || rc=$?
+  ((rc == 0)) || fail "escort-world (${p:-plain}) exited $rc"
+  diff "$WORK/sim.json" "$report" || fail "the report across hosts (${p:-plain}) differs from the one-process run"
+}
+three_hosts "" "$WORK/net.json"
 echo "three hosts: identical report"
 
 # A scout dies on its host: the world, on another host, drops it and the mission goes on.
 export ESCORT_DOMAIN=$((ESCORT_DOMAIN + 1))
-start world2 ip netns exec "$tag-world" "$BIN/escort-world" --seed 4 --scouts 2 --rate 60 --report "$WORK/net2.json" --wait 60
+start world2 on world "$BIN/escort-world" --seed 4 --scouts 2 --rate 60 --report "$WORK/net2.json" --wait 60
 world2=${PIDS[-1]}
-start convoy2 ip netns exec "$tag-convoy" "$BIN/escort-convoy" --wait 60
-start scout21 ip netns exec "$tag-scouts" "$BIN/escort-scout" --id 1 --wait 60
-start scout22 ip netns exec "$tag-scouts" "$BIN/escort-scout" --id 2 --wait 60
+start convoy2 on convoy "$BIN/escort-convoy" --wait 60
+start scout21 on scouts "$BIN/escort-scout" --id 1 --wait 60
+start scout22 on scouts "$BIN/escort-scout" --id 2 --wait 60
 victim=${PIDS[-1]}
 wait_log "$WORK/scout22.log" "in the roster" 60 || fail "scout 2 never joined"
 sleep 2
@@ -80,15 +85,7 @@ echo "scout killed on its host: dropped, goal reached"
 # The first mission again with DDS Security on (issue 17): every host its identities, same report.
 "$BIN/escort-pki" init "$WORK/keys" --scouts 3 >/dev/null || fail "escort-pki"
 export ESCORT_DOMAIN=$((ESCORT_DOMAIN + 1)) ESCORT_SECURITY=$WORK/keys
-start sworld ip netns exec "$tag-world" "$BIN/escort-world" "${MISSION[@]}" --report "$WORK/secure.json" --wait 60
-sworld=${PIDS[-1]}
-start sconvoy ip netns exec "$tag-convoy" "$BIN/escort-convoy" --wait 60
-for id in 1 2 3; do
-  start "sscout$id" ip netns exec "$tag-scouts" "$BIN/escort-scout" --id "$id" --wait 60
-done
-rc=0; wait_pid "$sworld" 300 || rc=$?
-((rc == 0)) || fail "the secure escort-world exited $rc"
-diff "$WORK/sim.json" "$WORK/secure.json" || fail "the secure report across hosts differs from the one-process run"
+three_hosts secure- "$WORK/secure.json"
 echo "three hosts with DDS Security: identical report"
 unset ESCORT_SECURITY
 

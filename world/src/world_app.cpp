@@ -382,16 +382,7 @@ void WorldApp::publishClock(std::uint64_t tick, bool finished) {
 }
 
 void WorldApp::fillRejected(msg::Status& s) const {
-  const auto all = robot_rejections_->merged(watch_.rejections().snapshot());
-  for (const auto& [topic, reasons] : all)
-    for (const auto& [reason, count] : reasons) {
-      if (s.rejected().size() >= kMaxRejectionEntries) return;
-      msg::Rejection r;
-      r.topic(topic.substr(0, 32));
-      r.reason(reason.substr(0, 32));
-      r.count(static_cast<unsigned long long>(count));
-      s.rejected().push_back(std::move(r));
-    }
+  s.rejected(wire::toRejectionMsgs(robot_rejections_->merged(watch_.rejections().snapshot()), kMaxRejectionEntries));
 }
 
 void WorldApp::publishStatus(std::uint64_t tick, msg::MissionPhase phase, const std::string& report) {

@@ -446,4 +446,18 @@ bool& detail::undecodableFlag() {
   return flag;
 }
 
+std::vector<msg::Rejection> toRejectionMsgs(const Rejections::Snapshot& counts, std::size_t max) {
+  std::vector<msg::Rejection> out;
+  for (const auto& [topic, reasons] : counts)
+    for (const auto& [reason, n] : reasons) {
+      if (out.size() >= max) return out;
+      msg::Rejection r;
+      r.topic(topic.substr(0, 32));
+      r.reason(reason.substr(0, 32));
+      r.count(static_cast<unsigned long long>(n));
+      out.push_back(std::move(r));
+    }
+  return out;
+}
+
 }  // namespace escort::wire

@@ -216,4 +216,7 @@ class Rejections {
   std::set<std::tuple<std::string, Reason, Guid>> seen_;
 };
 
+/// @brief @p counts as escort/status' and escort/rejections' entries, at most @p max (the IDL bound).
+std::vector<msg::Rejection> toRejectionMsgs(const Rejections::Snapshot& counts, std::size_t max = 32);
+
 }  // namespace escort::wire
