@@ -49,10 +49,14 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/scripts/escort-pki ${CMAKE_BINARY_DIR}/bi
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/escort-pki TYPE BIN)
 
 # escort-experiment: the paper's studies (section V) on worker processes, their CSV files and figures.
-add_executable(escort-experiment
-  src/escort_experiment.cpp src/escort_experiment_spec.cpp src/escort_experiment_csv.cpp
-  src/escort_experiment_runner.cpp src/escort_experiment_summary.cpp src/escort_experiment_plot.cpp)
-target_link_libraries(escort-experiment PRIVATE escort::app yaml-cpp nlohmann_json::nlohmann_json)
+# The runner is a library so that escort-bench-study (tests/bench) times the same code.
+add_library(escort_experiment_runner STATIC
+  src/escort_experiment_spec.cpp src/escort_experiment_csv.cpp src/escort_experiment_runner.cpp
+  src/escort_experiment_summary.cpp)
+target_include_directories(escort_experiment_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(escort_experiment_runner PUBLIC escort::app PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+add_executable(escort-experiment src/escort_experiment.cpp src/escort_experiment_plot.cpp)
+target_link_libraries(escort-experiment PRIVATE escort_experiment_runner escort::app yaml-cpp nlohmann_json::nlohmann_json)
 install(TARGETS escort-experiment)
 
 # escort-view: the mission live in a window; OpenCV's highgui (and the GUI stack it loads) is

@@ -15,3 +15,6 @@ add_executable(escort-bench-dds bench_dds.cpp)
 target_link_libraries(escort-bench-dds PRIVATE escort::app nlohmann_json::nlohmann_json)
 add_dependencies(escort-bench-dds escort-launch)
 add_dependencies(escort-bench-dds escort-spy)  # --spy
+
+add_executable(escort-bench-study bench_study.cpp)
+target_link_libraries(escort-bench-study PRIVATE escort_experiment_runner nlohmann_json::nlohmann_json)

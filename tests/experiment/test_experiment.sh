@@ -130,6 +130,17 @@ determinism)
   cmp x/summary.csv y/summary.csv || fail "the same spec gave another summary"
   # Paired: every cell of one repeat has the same seed.
   [[ $(tail -n +2 x/missions.csv | cut -d, -f4,5 | sort -u | wc -l) == 3 ]] || fail "seeds are not per repeat"
+  # A worker reuses a repeat's map: the rows equal those of missions that each generate their own, also
+  # when the swept key is a map key (each cell then has its own map).
+  "$EXP" run intruder_avoidance.yaml --out z --jobs 1 -q --fresh-maps || fail "run z"
+  diff <(results x) <(results z) || fail "reused maps gave other rows than fresh ones"
+  study map_density map.building_density "[0.05, 0.25]"
+  "$EXP" run map_density.yaml --out d1 --jobs 1 -q || fail "run d1"
+  "$EXP" run map_density.yaml --out d2 --jobs 1 -q --fresh-maps || fail "run d2"
+  diff <(results d1) <(results d2) || fail "a swept map key: reused maps gave other rows than fresh ones"
+  digest=$(head -1 d1/missions.csv | tr , '\n' | grep -n -x trajectory_digest | cut -d: -f1)
+  [[ $(tail -n +2 d1/missions.csv | cut -d, -f3,5,"$digest" | sort -u | wc -l) -gt 6 ]] ||
+    fail "the swept map key did not change the missions"
   ;;
 bad_spec)
   bad() {  # bad NAME EXPECTED-IN-MESSAGE: the spec NAME.yaml exits 2, names the file and EXPECTED, writes nothing

@@ -25,7 +25,7 @@ struct RunOptions {
   std::optional<int> repeats;
   int jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
   std::vector<std::string> sets;
-  bool quiet = false, dry_run = false;
+  bool quiet = false, dry_run = false, fresh_maps = false;
 };
 
 std::string defaultOut(const RunOptions& o, std::pair<int, int> shard) {
@@ -146,7 +146,7 @@ int runStudy(const RunOptions& o) {
   if (!o.quiet)
     std::fprintf(stderr, "escort-experiment: %s, part %d/%d: %zu missions done, %zu to run, %d workers -> %s\n",
                  spec.study.c_str(), shard.first, shard.second, already, todo.size(), o.jobs, dir.c_str());
-  const auto stats = ee::runMissions(spec, cells, todo, ee::RunSettings{o.jobs, o.quiet, already}, file);
+  const auto stats = ee::runMissions(spec, cells, todo, ee::RunSettings{o.jobs, o.quiet, already, !o.fresh_maps}, file);
   if (!o.quiet) printStats(stats, o.jobs);
   writeSummary({dir}, dir);
   if (stats.interrupted) std::fprintf(stderr, "escort-experiment: interrupted: run again with --out %s\n", dir.c_str());
@@ -166,6 +166,9 @@ void addRun(CLI::App& app, RunOptions& o) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_flag("--dry-run", o.dry_run, "validate, count the cells and missions to run, write nothing");
   run->add_flag("-q,--quiet", o.quiet, "no progress and no statistics");
+  run->add_flag("--fresh-maps", o.fresh_maps,
+                "generate every mission's map anew (default: a worker reuses the map of the repeat it is on; the "
+                "rows are the same)");
   run->footer(
       "A spec (config/experiments/*.yaml): study NAME, repeats N, seed_base S (repeat r runs seed S + r),\n"
       "fixed {key: value}, sweep {key: [values]}, team_sizes [scouts...], linked {key: \"3 * other.key\"};\n"

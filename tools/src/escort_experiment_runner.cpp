@@ -15,6 +15,8 @@
 #include <optional>
 #include <string>
 
+#include "escort/core/map_generator.hpp"
+
 namespace escort::experiment {
 namespace {
 
@@ -65,16 +67,42 @@ std::string duration(double s) {
   return buf;
 }
 
+// The map of a mission, generated once for a run of missions that share it: missions go out in
+// repeat order, and a study's cells differ in planner and team only, not in map keys.
+class MapCache {
+ public:
+  explicit MapCache(bool reuse) : reuse_(reuse) {}
+  TerrainMap mapFor(const Config& config) {
+    const MapGeneratorParams p = mapGeneratorParams(config);
+    if (!reuse_ || !valid_ || !(p == params_)) {
+      valid_ = false;  // a generator error leaves no stale map behind
+      map_ = generateMap(p);
+      params_ = p;
+      valid_ = true;
+    }
+    return map_;
+  }
+
+ private:
+  bool reuse_;
+  bool valid_ = false;
+  MapGeneratorParams params_;
+  TerrainMap map_;
+};
+
 // The child's life: missions in, rows out ("R\t<other_s>\t<row>" or "E\t<message>"), until EOF.
-[[noreturn]] void workerMain(int task_fd, int result_fd, const ExperimentSpec& spec, const std::vector<Cell>& cells) {
+[[noreturn]] void workerMain(int task_fd, int result_fd, const ExperimentSpec& spec, const std::vector<Cell>& cells,
+                            bool reuse_maps) {
   std::uint64_t index = 0;
+  MapCache maps(reuse_maps);
   while (readAll(task_fd, &index, sizeof index)) {
     const auto t0 = Clock::now();
     const auto id = missionAt(index, cells.size());
     std::string line;
     try {
       const auto& cell = cells.at(id.cell);
-      MissionRunner mission(missionConfig(spec, cell, id.repeat));
+      const Config config = missionConfig(spec, cell, id.repeat);
+      MissionRunner mission(config, maps.mapFor(config));
       mission.run();
       const double wall = since(t0);
       const auto row = missionRow(spec, cell, id.repeat, mission, wall);
@@ -135,8 +163,8 @@ struct Worker {
 class WorkerPool {
  public:
   WorkerPool(const ExperimentSpec& spec, const std::vector<Cell>& cells, const std::vector<std::size_t>& todo,
-             MissionsFile& out, Progress& progress)
-      : spec_(spec), cells_(cells), todo_(todo), out_(out), progress_(progress) {}
+             MissionsFile& out, Progress& progress, bool reuse_maps)
+      : spec_(spec), cells_(cells), todo_(todo), out_(out), progress_(progress), reuse_maps_(reuse_maps) {}
 
   RunStats run(int jobs) {
     const auto t0 = Clock::now();
@@ -174,7 +202,7 @@ class WorkerPool {
           if (fd >= 0) ::close(fd);
       ::close(task[1]);
       ::close(result[0]);
-      workerMain(task[0], result[1], spec_, cells_);
+      workerMain(task[0], result[1], spec_, cells_, reuse_maps_);
     }
     ::close(task[0]);
     ::close(result[1]);
@@ -288,6 +316,7 @@ class WorkerPool {
   const std::vector<std::size_t>& todo_;
   MissionsFile& out_;
   Progress& progress_;
+  bool reuse_maps_;
   std::deque<Worker> workers_;  // a deque: spawning keeps references to the others valid
   std::size_t next_ = 0;
   RunStats stats_;
@@ -326,7 +355,7 @@ RunStats runMissions(const ExperimentSpec& spec, const std::vector<Cell>& cells,
   const SignalScope signals;
   g_stop = 0;
   Progress progress(todo.size() + settings.already_done, settings.already_done, settings.quiet);
-  WorkerPool pool(spec, cells, todo, out, progress);
+  WorkerPool pool(spec, cells, todo, out, progress, settings.reuse_maps);
   return pool.run(std::max(1, settings.jobs));
 }
 

@@ -23,6 +23,7 @@ struct RunSettings {
   int jobs = 1;                  ///< worker processes
   bool quiet = false;            ///< no progress output
   std::size_t already_done = 0;  ///< missions of this run's part finished before (the progress total)
+  bool reuse_maps = true;        ///< a worker generates a map once for consecutive missions on it
 };
 
 /// @brief What a run did, and what it cost.

@@ -23,6 +23,7 @@ struct MapGeneratorParams {
   int clearance = 2;               ///< the route is guaranteed for a robot of this radius, cells
   double noise_scale = 90;         ///< Perlin feature size, cells
   bool main_street = true;         ///< a street from start to goal (the paper's maps seem to have one)
+  bool operator==(const MapGeneratorParams&) const = default;
 };
 
 /// @brief Generates a map. Deterministic: equal params give equal bytes on every platform.
