@@ -58,16 +58,22 @@ RecordingWriter::RecordingWriter(const std::string& file, bool overwrite) : file
     db_ = nullptr;
     throw UsageError("cannot create recording " + file + ": " + why);
   }
-  // WAL with synchronous NORMAL: a committed transaction survives a crash of this process.
-  exec("PRAGMA journal_mode=WAL");
-  exec("PRAGMA synchronous=NORMAL");
-  exec(kSchema);
-  setMetadata("format", kFormat);
-  if (sqlite3_prepare_v2(db_,
-                         "INSERT INTO messages(topic_id, timestamp, source_timestamp, writer, seq, data) "
-                         "VALUES(?, ?, ?, ?, ?, ?)",
-                         -1, &insert_, nullptr) != SQLITE_OK)
-    throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_));
+  try {  // a constructor that throws runs no destructor: close the handle here
+    // WAL with synchronous NORMAL: a committed transaction survives a crash of this process.
+    exec("PRAGMA journal_mode=WAL");
+    exec("PRAGMA synchronous=NORMAL");
+    exec(kSchema);
+    setMetadata("format", kFormat);
+    if (sqlite3_prepare_v2(db_,
+                           "INSERT INTO messages(topic_id, timestamp, source_timestamp, writer, seq, data) "
+                           "VALUES(?, ?, ?, ?, ?, ?)",
+                           -1, &insert_, nullptr) != SQLITE_OK)
+      throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_));
+  } catch (...) {
+    sqlite3_finalize(insert_);
+    sqlite3_close(db_);
+    throw;
+  }
 }
 
 RecordingWriter::~RecordingWriter() {
@@ -140,8 +146,10 @@ RecordingReader::RecordingReader(const std::string& file) : file_(file) {
     throw UsageError("cannot open recording " + file + ": " + why);
   }
   sqlite3_busy_timeout(db_, 2000);  // a recorder may be committing right now
-  if (metadata("format") != std::optional<std::string>(kFormat))
+  if (metadata("format") != std::optional<std::string>(kFormat)) {
+    sqlite3_close(db_);  // a constructor that throws runs no destructor
     throw UsageError("recording " + file + ": not an escort recording (no metadata format " + kFormat + ")");
+  }
 }
 
 RecordingReader::~RecordingReader() { sqlite3_close(db_); }
