@@ -45,8 +45,8 @@ test-containers:
 	@tests/containers/test_containers.sh || { rc=$$?; [ $$rc -eq 77 ] || exit $$rc; }
 
 # Sanitizers (issue 14). test-asan: the whole suite built with gcc's AddressSanitizer and
-# UndefinedBehaviorSanitizer in $(ASAN_BUILD) (slow: hours of CPU at -j1; timeouts of the process
-# tests scale by ESCORT_TIME_SCALE). fuzz: every libFuzzer target of tests/fuzz for FUZZ_TIME
+# UndefinedBehaviorSanitizer in $(ASAN_BUILD) (~30 min to build and ~16 min to run at -j2; timeouts
+# of the process tests scale by ESCORT_TIME_SCALE). fuzz: every libFuzzer target of tests/fuzz for FUZZ_TIME
 # seconds (clang, its own tree $(BUILD)/fuzz; `make test` runs them for 10 s each).
 # new_delete_type_mismatch=0: libfastrtps 2.9 itself frees an object its StatisticsWriterImpl
 # allocated with a sized delete of another size, whenever a DataWriter is deleted (not escort's).
