@@ -1,5 +1,5 @@
 study: street_preference
-repeats: 10
+repeats: 100
 seed_base: 1
 fixed:
   map.width: 250
