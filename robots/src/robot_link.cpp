@@ -311,20 +311,19 @@ int RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {
   return wire::waitMatched(reader, count, max_s, [this] { keepAlive(); });
 }
 
+bool RobotLink::handshakeOpen(const std::string& peer, std::chrono::milliseconds older_than) const {
+  const auto names = participant_->stalledHandshakes(older_than);
+  return std::find(names.begin(), names.end(), peer) != names.end();
+}
+
 void RobotLink::checkHandshake(const std::string& peer) const {
-  for (const auto& name : participant_->stalledHandshakes(wire::timing::kHandshakeStall))
-    if (name == peer)
-      throw Rejoin("security: the handshake with " + peer + " has not completed in " +
-                   std::to_string(wire::timing::kHandshakeStall.count() / 1000) + " s");
+  if (handshakeOpen(peer, wire::timing::kHandshakeStall))
+    throw Rejoin("security: the handshake with " + peer + " has not completed in " +
+                 std::to_string(wire::timing::kHandshakeStall.count() / 1000) + " s");
 }
 
 void RobotLink::settleHandshake(const std::string& peer) {
-  const auto pending = [&] {
-    for (const auto& name : participant_->stalledHandshakes(std::chrono::milliseconds(0)))
-      if (name == peer) return true;
-    return false;
-  };
-  while (pending() && !wire::stopRequested()) {
+  while (handshakeOpen(peer, std::chrono::milliseconds(0)) && !wire::stopRequested()) {
     checkHandshake(peer);
     keepAlive();
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

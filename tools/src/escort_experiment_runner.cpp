@@ -74,19 +74,16 @@ class MapCache {
   explicit MapCache(bool reuse) : reuse_(reuse) {}
   TerrainMap mapFor(const Config& config) {
     const MapGeneratorParams p = mapGeneratorParams(config);
-    if (!reuse_ || !valid_ || !(p == params_)) {
-      valid_ = false;  // a generator error leaves no stale map behind
-      map_ = generateMap(p);
+    if (!reuse_ || params_ != p) {
+      map_ = generateMap(p);  // a generator error leaves the last pair as it was
       params_ = p;
-      valid_ = true;
     }
     return map_;
   }
 
  private:
   bool reuse_;
-  bool valid_ = false;
-  MapGeneratorParams params_;
+  MapGeneratorParams params_{.width = 0};  // what map_ came from; width 0: none yet (the generator takes >= 16)
   TerrainMap map_;
 };
 

@@ -44,7 +44,18 @@ std::string text(sqlite3_stmt* s, int col) {
   return p ? reinterpret_cast<const char*>(p) : "";
 }
 
+// Opens @p file; sqlite hands out a handle even when the open fails: it is closed with the error.
+Db openDb(const std::string& file, int flags, const char* what) {
+  sqlite3* raw = nullptr;
+  const int rc = sqlite3_open_v2(file.c_str(), &raw, flags, nullptr);
+  Db db(raw);
+  if (rc != SQLITE_OK) throw UsageError(what + file + ": " + (raw ? sqlite3_errmsg(raw) : "out of memory"));
+  return db;
+}
+
 }  // namespace
+
+void DbClose::operator()(sqlite3* db) const { sqlite3_close(db); }
 
 RecordingWriter::RecordingWriter(const std::string& file, bool overwrite) : file_(file) {
   namespace fs = std::filesystem;
@@ -52,38 +63,26 @@ RecordingWriter::RecordingWriter(const std::string& file, bool overwrite) : file
     if (!overwrite) throw UsageError("recording " + file + " exists (remove it, or --force)");
     for (const auto* suffix : {"", "-wal", "-shm"}) fs::remove(file + suffix);
   }
-  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
-    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw UsageError("cannot create recording " + file + ": " + why);
-  }
-  try {  // a constructor that throws runs no destructor: close the handle here
-    // WAL with synchronous NORMAL: a committed transaction survives a crash of this process.
-    exec("PRAGMA journal_mode=WAL");
-    exec("PRAGMA synchronous=NORMAL");
-    exec(kSchema);
-    setMetadata("format", kFormat);
-    if (sqlite3_prepare_v2(db_,
-                           "INSERT INTO messages(topic_id, timestamp, source_timestamp, writer, seq, data) "
-                           "VALUES(?, ?, ?, ?, ?, ?)",
-                           -1, &insert_, nullptr) != SQLITE_OK)
-      throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_));
-  } catch (...) {
-    sqlite3_finalize(insert_);
-    sqlite3_close(db_);
-    throw;
-  }
+  db_ = openDb(file, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, "cannot create recording ");
+  // WAL with synchronous NORMAL: a committed transaction survives a crash of this process.
+  exec("PRAGMA journal_mode=WAL");
+  exec("PRAGMA synchronous=NORMAL");
+  exec(kSchema);
+  setMetadata("format", kFormat);
+  if (sqlite3_prepare_v2(db_.get(),
+                         "INSERT INTO messages(topic_id, timestamp, source_timestamp, writer, seq, data) "
+                         "VALUES(?, ?, ?, ?, ?, ?)",
+                         -1, &insert_, nullptr) != SQLITE_OK)
+    throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_.get()));
 }
 
 RecordingWriter::~RecordingWriter() {
-  sqlite3_finalize(insert_);
-  sqlite3_close(db_);
+  sqlite3_finalize(insert_);  // db_ closes after it
 }
 
 void RecordingWriter::exec(const char* sql) {
   char* err = nullptr;
-  if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+  if (sqlite3_exec(db_.get(), sql, nullptr, nullptr, &err) != SQLITE_OK) {
     const std::string why = err ? err : "unknown error";
     sqlite3_free(err);
     throw Error("recording " + file_ + ": " + why);
@@ -91,7 +90,7 @@ void RecordingWriter::exec(const char* sql) {
 }
 
 std::int64_t RecordingWriter::addTopic(const TopicRow& t) {
-  Statement s(db_,
+  Statement s(db_.get(),
               "INSERT INTO topics(name, type, serialization_format, offered_qos_profiles, type_description, "
               "type_description_encoding) VALUES(?, ?, 'cdr', ?, ?, 'idl')",
               file_);
@@ -99,22 +98,22 @@ std::int64_t RecordingWriter::addTopic(const TopicRow& t) {
   sqlite3_bind_text(s.get(), 2, t.type.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s.get(), 3, t.qos.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s.get(), 4, t.idl.c_str(), -1, SQLITE_TRANSIENT);
-  if (sqlite3_step(s.get()) != SQLITE_DONE) throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_));
-  return sqlite3_last_insert_rowid(db_);
+  if (sqlite3_step(s.get()) != SQLITE_DONE) throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_.get()));
+  return sqlite3_last_insert_rowid(db_.get());
 }
 
 void RecordingWriter::setQos(std::int64_t id, const std::string& qos) {
-  Statement s(db_, "UPDATE topics SET offered_qos_profiles = ? WHERE id = ?", file_);
+  Statement s(db_.get(), "UPDATE topics SET offered_qos_profiles = ? WHERE id = ?", file_);
   sqlite3_bind_text(s.get(), 1, qos.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_int64(s.get(), 2, id);
-  if (sqlite3_step(s.get()) != SQLITE_DONE) throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_));
+  if (sqlite3_step(s.get()) != SQLITE_DONE) throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_.get()));
 }
 
 void RecordingWriter::setMetadata(const std::string& key, const std::string& value) {
-  Statement s(db_, "INSERT OR REPLACE INTO metadata(key, value) VALUES(?, ?)", file_);
+  Statement s(db_.get(), "INSERT OR REPLACE INTO metadata(key, value) VALUES(?, ?)", file_);
   sqlite3_bind_text(s.get(), 1, key.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s.get(), 2, value.c_str(), -1, SQLITE_TRANSIENT);
-  if (sqlite3_step(s.get()) != SQLITE_DONE) throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_));
+  if (sqlite3_step(s.get()) != SQLITE_DONE) throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_.get()));
 }
 
 void RecordingWriter::append(const std::vector<MessageRow>& rows) {
@@ -129,8 +128,8 @@ void RecordingWriter::append(const std::vector<MessageRow>& rows) {
     sqlite3_bind_int64(insert_, 5, static_cast<sqlite3_int64>(r.seq));
     sqlite3_bind_blob(insert_, 6, r.data.data(), static_cast<int>(r.data.size()), SQLITE_STATIC);
     if (sqlite3_step(insert_) != SQLITE_DONE) {
-      const std::string why = sqlite3_errmsg(db_);
-      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+      const std::string why = sqlite3_errmsg(db_.get());
+      sqlite3_exec(db_.get(), "ROLLBACK", nullptr, nullptr, nullptr);
       throw Error("recording " + file_ + ": " + why);
     }
   }
@@ -139,24 +138,17 @@ void RecordingWriter::append(const std::vector<MessageRow>& rows) {
 
 RecordingReader::RecordingReader(const std::string& file) : file_(file) {
   if (!std::filesystem::is_regular_file(file)) throw UsageError("recording " + file + " not found");
-  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw UsageError("cannot open recording " + file + ": " + why);
-  }
-  sqlite3_busy_timeout(db_, 2000);  // a recorder may be committing right now
-  if (metadata("format") != std::optional<std::string>(kFormat)) {
-    sqlite3_close(db_);  // a constructor that throws runs no destructor
+  db_ = openDb(file, SQLITE_OPEN_READONLY, "cannot open recording ");
+  sqlite3_busy_timeout(db_.get(), 2000);  // a recorder may be committing right now
+  if (metadata("format") != std::optional<std::string>(kFormat))
     throw UsageError("recording " + file + ": not an escort recording (no metadata format " + kFormat + ")");
-  }
 }
 
-RecordingReader::~RecordingReader() { sqlite3_close(db_); }
+RecordingReader::~RecordingReader() = default;
 
 std::optional<std::string> RecordingReader::metadata(const std::string& key) const {
   sqlite3_stmt* raw = nullptr;
-  if (sqlite3_prepare_v2(db_, "SELECT value FROM metadata WHERE key = ?", -1, &raw, nullptr) != SQLITE_OK) {
+  if (sqlite3_prepare_v2(db_.get(), "SELECT value FROM metadata WHERE key = ?", -1, &raw, nullptr) != SQLITE_OK) {
     sqlite3_finalize(raw);
     return std::nullopt;  // no metadata table: not ours (the constructor says so)
   }
@@ -168,7 +160,7 @@ std::optional<std::string> RecordingReader::metadata(const std::string& key) con
 }
 
 std::vector<TopicRow> RecordingReader::topics() const {
-  Statement s(db_, "SELECT id, name, type, offered_qos_profiles, type_description FROM topics ORDER BY id", file_);
+  Statement s(db_.get(), "SELECT id, name, type, offered_qos_profiles, type_description FROM topics ORDER BY id", file_);
   std::vector<TopicRow> out;
   while (sqlite3_step(s.get()) == SQLITE_ROW)
     out.push_back(
@@ -178,7 +170,7 @@ std::vector<TopicRow> RecordingReader::topics() const {
 
 std::size_t RecordingReader::forEach(std::optional<std::int64_t> topic_id,
                                      const std::function<bool(const MessageRow&)>& use) const {
-  Statement s(db_,
+  Statement s(db_.get(),
               topic_id ? "SELECT topic_id, timestamp, source_timestamp, writer, seq, data FROM messages "
                          "WHERE topic_id = ? ORDER BY timestamp, id"
                        : "SELECT topic_id, timestamp, source_timestamp, writer, seq, data FROM messages "
@@ -199,7 +191,7 @@ std::size_t RecordingReader::forEach(std::optional<std::int64_t> topic_id,
     ++n;
     if (!use(r)) return n;
   }
-  if (rc != SQLITE_DONE) throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_));
+  if (rc != SQLITE_DONE) throw Error("recording " + file_ + ": " + sqlite3_errmsg(db_.get()));
   return n;
 }
 

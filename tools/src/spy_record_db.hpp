@@ -6,6 +6,7 @@
 /// received, encapsulation header included), plus a `metadata` key/value table.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,12 @@ struct sqlite3;
 struct sqlite3_stmt;
 
 namespace escort::tools::rec {
+
+/// @brief Closes an open database; a constructor that throws after opening it closes it too.
+struct DbClose {
+  void operator()(sqlite3* db) const;
+};
+using Db = std::unique_ptr<sqlite3, DbClose>;
 
 /// @brief One row of `topics`.
 struct TopicRow {
@@ -57,7 +64,7 @@ class RecordingWriter {
  private:
   void exec(const char* sql);
   std::string file_;
-  sqlite3* db_ = nullptr;
+  Db db_;
   sqlite3_stmt* insert_ = nullptr;
 };
 
@@ -80,7 +87,7 @@ class RecordingReader {
 
  private:
   std::string file_;
-  sqlite3* db_ = nullptr;
+  Db db_;
 };
 
 }  // namespace escort::tools::rec
