@@ -131,7 +131,11 @@ bool ConvoyApp::onClock(const msg::Clock& clock) {
     publish(plan_w_, &plan);
     return finished_ = true;
   }
-  if (last_tick_ != msg::HELLO_TICK && clock.tick() <= last_tick_) return false;
+  if (last_tick_ != msg::HELLO_TICK && clock.tick() <= last_tick_) {
+    // The world repeats a clock whose team poses it has not had: the relay may have been lost.
+    if (clock.tick() == last_tick_ && relayed_ && relayed_->tick() == last_tick_) publish(team_w_, &*relayed_);
+    return false;
+  }
   if (last_tick_ == msg::HELLO_TICK && clock.tick() > 0) team_.patches().countFromFirst();  // joined late
   // Reports outside the tick window of this clock are rejected and dropped: the inbox stays bounded.
   team_.advance(clock.tick());
@@ -248,9 +252,10 @@ void ConvoyApp::tryRelay(bool give_up) {
   const auto done = std::move(*relay_);
   relay_.reset();
   publish(team_w_, &m);
+  if (done.lockstep) relayed_ = std::move(m);
   if (done.lockstep && !finished_) {
     std::vector<int> relayed;
-    for (std::size_t i = 1; i < m.poses().size(); ++i) relayed.push_back(m.poses()[i].robot_id());
+    for (std::size_t i = 1; i < relayed_->poses().size(); ++i) relayed.push_back(relayed_->poses()[i].robot_id());
     prepare(done.tick, relayed);
   }
 }

@@ -119,6 +119,7 @@ class ConvoyApp {
   std::optional<msg::Clock> pending_;     // the clock the convoy has not acted on yet
   std::chrono::steady_clock::time_point pending_since_;
   std::optional<TeamTick> relay_;  // the team poses not relayed yet
+  std::optional<msg::TeamPoses> relayed_;  // the last relay written: a repeated clock of its tick gets it again
   std::uint64_t last_tick_ = msg::HELLO_TICK;
   wire::RevisionGate revisions_;  // escort/params: the last revision taken
   std::chrono::steady_clock::time_point last_plan_time_{};

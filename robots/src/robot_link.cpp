@@ -206,6 +206,12 @@ void RobotLink::checkWorld() {
   fdds::SubscriptionMatchedStatus st;
   wire::check(clock_r_->get_subscription_matched_status(st), "reading the matched status of escort/clock");
   const auto now = SteadyClock::now();
+  if (const auto stopped = pause_.stopped(now); stopped.count() > 0) {
+    SteadyTicks last = last_clock_.load();
+    if (last != 0) last_clock_.compare_exchange_strong(last, last + stopped.count());  // a clock since then wins
+    unmatched_since_ += stopped;
+    started_ += stopped;
+  }
   checkClockTimeout(now);
   if (st.current_count > 0) {
     world_seen_ = true;

@@ -26,6 +26,7 @@
 #include "escort/msg/escort.h"
 #include "escort/wire/convert.hpp"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/timing.hpp"
 #include "escort/wire/validate.hpp"
 
 namespace escort::robots {
@@ -207,6 +208,7 @@ class RobotLink {
   bool have_pose_ = false;
   std::uint64_t report_seq_ = 0;
   std::chrono::steady_clock::time_point last_assert_, unmatched_since_, started_;
+  wire::timing::PauseGauge pause_;  // checkWorld()'s turns: the world's silence excludes this robot's own stops
   bool world_seen_ = false;
   bool unmatched_ = false;
 };

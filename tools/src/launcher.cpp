@@ -147,17 +147,35 @@ int freeLoopbackPort() {
   return port;
 }
 
-// True once some socket is bound to UDP @p port on loopback (the server listens).
+// True once some socket is bound to UDP @p port on loopback or any address (the server listens).
+// Read from /proc/net/udp: a probe that binds the port itself could make the server's bind fail.
 bool loopbackPortBound(int port) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  if (fd < 0) return true;  // cannot tell: go on
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(static_cast<std::uint16_t>(port));
-  const bool bound = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0;
-  ::close(fd);
-  return bound;
+  std::ifstream table("/proc/net/udp");
+  if (!table) return true;  // cannot tell: go on
+  char want[8];
+  std::snprintf(want, sizeof want, ":%04X", static_cast<unsigned>(port));
+  std::string line;
+  std::getline(table, line);  // the header
+  while (std::getline(table, line)) {
+    std::istringstream fields(line);
+    std::string slot, local;
+    fields >> slot >> local;  // "0100007F:2E3D": address and port in hex
+    if (local.size() == 13 && local.compare(8, 5, want) == 0 &&
+        (local.compare(0, 8, "0100007F") == 0 || local.compare(0, 8, "00000000") == 0))
+      return true;
+  }
+  return false;
+}
+
+constexpr int kServerAttempts = 3;  // fast-discovery-server starts, each on a newly picked port
+
+// The last non-empty line of @p file, or "no output".
+std::string lastLine(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last.empty() ? "no output" : last;
 }
 
 std::optional<fs::path> inPath(const std::string& program) {
@@ -339,19 +357,28 @@ void Launcher::startDiscoveryServer() {
   }
   const auto exe = inPath("fast-discovery-server");
   if (!exe) throw Error("--discovery server: fast-discovery-server (Fast DDS's tools) is not in PATH; use --discovery simple");
-  const int port = freeLoopbackPort();
-  if (port == 0) throw Error("--discovery server: no free UDP port on 127.0.0.1");
-  server_pid_ = spawn({exe->string(), "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)},
-                      opt_.logs / "fast-discovery-server.log");
-  const auto until = SteadyClock::now() + 5s;
-  while (!loopbackPortBound(port)) {
-    int status = 0;
-    if (waitpid(server_pid_, &status, WNOHANG) == server_pid_) {
-      server_pid_ = -1;
-      throw Error("fast-discovery-server " + describe(status) + "; see " + (opt_.logs / "fast-discovery-server.log").string());
+  // The port is free when picked, not when the server binds it: another socket can take it between.
+  const auto log = opt_.logs / "fast-discovery-server.log";
+  int port = 0;
+  for (int attempt = 1; server_pid_ < 0; ++attempt) {
+    port = freeLoopbackPort();
+    if (port == 0) throw Error("--discovery server: no free UDP port on 127.0.0.1");
+    server_pid_ = spawn({exe->string(), "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)}, log);
+    const auto until = SteadyClock::now() + 5s;
+    // Bound, and still running a moment later: a server that lost the port to another socket exits.
+    for (int bound = 0; bound < 5; bound += loopbackPortBound(port)) {
+      int status = 0;
+      if (waitpid(server_pid_, &status, WNOHANG) == server_pid_) {
+        server_pid_ = -1;
+        const std::string why = "fast-discovery-server on 127.0.0.1:" + std::to_string(port) + " " + describe(status) +
+                                " (" + lastLine(log) + ")";
+        if (attempt == kServerAttempts) throw Error(why + "; see " + log.string());
+        std::fprintf(stderr, "escort-launch: %s; trying another port\n", why.c_str());
+        break;
+      }
+      if (SteadyClock::now() > until) throw Error("fast-discovery-server did not listen on 127.0.0.1:" + std::to_string(port) + " in 5 s");
+      std::this_thread::sleep_for(20ms);
     }
-    if (SteadyClock::now() > until) throw Error("fast-discovery-server did not listen on 127.0.0.1:" + std::to_string(port) + " in 5 s");
-    std::this_thread::sleep_for(20ms);
   }
   const std::string where = "127.0.0.1:" + std::to_string(port);
   ::setenv("ROS_DISCOVERY_SERVER", where.c_str(), 1);  // Fast DDS makes every participant its client

@@ -473,9 +473,16 @@ bool WorldApp::teamOf(std::uint64_t tick, std::map<int, RobotState>& got) {
 }
 
 void WorldApp::startTick() {
-  tick_start_ = SteadyClock::now();
+  tick_start_ = clock_written_ = SteadyClock::now();
   watch_.expect(k_);  // before the clock: its team poses may come back at once
   publishClock(k_, false);
+}
+
+void WorldApp::repeatClock() {
+  const auto now = SteadyClock::now();
+  if (now - clock_written_ < wire::timing::kClockRepeat) return;
+  clock_written_ = now;
+  publishClock(k_, false);  // the roster as it is now: robots dropped since are not waited for
 }
 
 void WorldApp::finishMission() {
@@ -615,6 +622,7 @@ void WorldApp::runLockstep() {
   startTick();
   while (!wire::stopRequested()) {
     watch_.wait(0.02);
+    tick_start_ += pause_.stopped(SteadyClock::now());
     std::map<int, RobotState> got;
     if (teamOf(k_, got)) {
       if (!finishTick(k_, got)) return;
@@ -623,6 +631,7 @@ void WorldApp::runLockstep() {
       continue;
     }
     if (!convoyRejoined()) return;
+    repeatClock();
     if (convoyGone()) {
       world_.finish(Outcome::CONVOY_LOST, static_cast<long>(k_));
       return;

@@ -19,6 +19,7 @@
 #include "escort/core/world.hpp"
 #include "escort/msg/escort.h"
 #include "escort/wire/dds.hpp"
+#include "escort/wire/timing.hpp"
 #include "escort/wire/validate.hpp"
 #include "escort/wire/watch.hpp"
 
@@ -159,6 +160,9 @@ class WorldApp {
   bool finishTick(std::uint64_t tick, const std::map<int, RobotState>& got);
   /// @brief Lockstep: starts tick k_ (expects its team poses, publishes its clock).
   void startTick();
+  /// @brief Lockstep: writes tick k_'s clock again once its team poses have been awaited for
+  /// wire::timing::kClockRepeat since its last write (a clock or a relay lost in a pause).
+  void repeatClock();
   /// @brief A restarted convoy said hello: true when it is going on with the mission. Lockstep: the
   /// dead convoy's tick k_ is finished with the poses of k_-1 (nobody holds its reports any more),
   /// and tick k_+1 names no reporters, so the new convoy waits for no report it cannot get.
@@ -182,6 +186,8 @@ class WorldApp {
 
   std::uint64_t k_ = 0;  // the current tick
   std::chrono::steady_clock::time_point tick_start_;
+  std::chrono::steady_clock::time_point clock_written_;  // the last write of tick k_'s clock
+  wire::timing::PauseGauge pause_;  // runLockstep()'s turns: a stall excludes the world's own stops
   std::chrono::steady_clock::time_point last_status_;  // the last RUNNING status
   Config config_;
   MissionParams params_;

@@ -61,3 +61,13 @@ TEST(Timing, clockKeepDurationMatchesTheProfile) {
   ASSERT_TRUE(w.qos.m_disablePositiveACKs.enabled);
   EXPECT_EQ(ms(w.qos.m_disablePositiveACKs.duration), timing::kClockKeepDuration);
 }
+
+TEST(PauseGauge, countsOnlyAGapLongerThanSelfPause) {
+  timing::PauseGauge gauge;
+  const timing::PauseGauge::Clock::time_point t0{std::chrono::seconds(100)};
+  EXPECT_EQ(gauge.stopped(t0).count(), 0);  // the first turn has nothing to compare with
+  EXPECT_EQ(gauge.stopped(t0 + milliseconds(100)).count(), 0);
+  EXPECT_EQ(gauge.stopped(t0 + milliseconds(100) + timing::kSelfPause).count(), 0);  // at the bound: a slow turn
+  EXPECT_EQ(gauge.stopped(t0 + milliseconds(12'100) + timing::kSelfPause), milliseconds(12'000));
+  EXPECT_EQ(gauge.stopped(t0 + milliseconds(12'200) + timing::kSelfPause).count(), 0);  // measured from the last turn
+}

@@ -20,6 +20,13 @@ inline constexpr milliseconds kPoseDeadline{2000};
 inline constexpr milliseconds kKeepAlive{250};
 /// @brief How long the world waits for a convoy whose liveliness was lost before it ends the mission.
 inline constexpr milliseconds kConvoyGrace{5000};
+/// @brief Lockstep: the world writes the clock of a tick again when the team's poses of it have not
+/// come for this long, and the convoy answers a repeated clock with its relay again: a sample lost
+/// while a pause (a VM's, a host's) made every peer drop every other is written once more.
+inline constexpr milliseconds kClockRepeat{1000};
+/// @brief A loop that runs every 0.1 s and finds this long since its last turn was itself stopped
+/// (SIGSTOP, a paused VM or host): PauseGauge.
+inline constexpr milliseconds kSelfPause{1000};
 /// @brief escort/clock's writer keeps samples this long for late repairs (disablePositiveAcks duration).
 inline constexpr milliseconds kClockKeepDuration{2000};
 
@@ -32,6 +39,24 @@ inline constexpr int kMaxJoins = 4;
 
 static_assert(kKeepAlive < kPoseLiveliness, "an idle robot must re-assert its liveliness before its lease ends");
 static_assert(kLeaseAnnouncement * 2 <= kParticipantLease, "announce at least twice per lease");
+/// @brief How long a process itself did not run, seen from a loop that turns every ~0.1 s: a
+/// timeout on a peer's silence leaves that time out (after a pause of every process, each would
+/// otherwise blame the others the moment it resumes, before their samples are read).
+class PauseGauge {
+ public:
+  using Clock = std::chrono::steady_clock;
+  /// @brief The time since the last call when it exceeds kSelfPause (the process was stopped), else zero.
+  Clock::duration stopped(Clock::time_point now) {
+    const auto gap = last_ == Clock::time_point{} ? Clock::duration::zero() : now - last_;
+    last_ = now;
+    return gap > kSelfPause ? gap : Clock::duration::zero();
+  }
+
+ private:
+  Clock::time_point last_{};
+};
+
+static_assert(kClockRepeat < kConvoyGrace, "a convoy whose relay was lost gets a repeated clock before the world gives up on it");
 static_assert(kPoseLiveliness <= kPoseDeadline, "liveliness is the first to notice a silent robot");
 
 }  // namespace escort::wire::timing
