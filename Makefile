@@ -75,6 +75,15 @@ test-netns-full: build
 
 # Scale: 64 scouts (the schema's maximum) on a small map, SCALE_RUNS times (default 8), each run
 # to the goal with every process exiting cleanly (tests/scale/test_scale.sh; root: private /dev/shm).
+# Pauses: every process stopped 3 s at once, then one scout 6 s (tests/integration/test_pause_all.sh),
+# PAUSE_RUNS times (default 5), and how many recovered. Outside make test: a known defect (README).
+.PHONY: test-pause
+test-pause: build
+	@cd $(BUILD) && n=$${PAUSE_RUNS:-5}; ok=0; for i in $$(seq $$n); do \
+	  ctest --output-on-failure -R '^test_pause_all$$' >/tmp/escort-pause-$$i.log 2>&1 && ok=$$((ok + 1)); \
+	  echo "run $$i: $$(grep -E 'Test #|^FAIL' /tmp/escort-pause-$$i.log | tr -s ' ' | tr '\n' ' ')"; done; \
+	  echo "test-pause: $$ok of $$n runs recovered"; [ $$ok -eq $$n ]
+
 .PHONY: test-scale
 test-scale: build
 	@ESCORT_BIN=$(abspath $(BUILD))/bin ESCORT_DOMAIN=152 SCALE_RUNS=$${SCALE_RUNS:-8} bash tests/scale/test_scale.sh
