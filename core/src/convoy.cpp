@@ -56,6 +56,20 @@ std::vector<Cell> ConvoyBrain::escapeRoute(Cell from) const {
   return {};
 }
 
+bool ConvoyBrain::cutsBlockedCorner(Cell from, Cell to) const {
+  const int dx = to.x - from.x, dy = to.y - from.y;
+  if (dx == 0 || dy == 0) return false;  // a straight step from inside a cell stays in its row or column
+  // Where the line to the target centre leaves the cell's column (tx) and its row (ty): whichever
+  // comes first is the corner cell it passes through; both at once is the corner point itself.
+  const double qx = to.x + 0.5, qy = to.y + 0.5;
+  const double tx = (from.x + (dx > 0 ? 1 : 0) - pose_.x) / (qx - pose_.x);
+  const double ty = (from.y + (dy > 0 ? 1 : 0) - pose_.y) / (qy - pose_.y);
+  const auto& costs = belief_.costs();
+  constexpr double kSame = 1e-9;
+  return (tx < ty - kSame && costs.blocked(costs.index(Cell{to.x, from.y}))) ||
+         (ty < tx - kSame && costs.blocked(costs.index(Cell{from.x, to.y})));
+}
+
 void ConvoyBrain::prepare(const ConvoyInputs& in) {
   const auto t0 = SteadyClock::now();
   const auto& terrain = *in.terrain;
@@ -150,6 +164,10 @@ ConvoyOutputs ConvoyBrain::step(const ConvoyInputs& in) {
     behaviour = Behaviour::FOLLOW_PLAN;
     double budget = p_.v_convoy;
     const double x0 = pose_.x, y0 = pose_.y;
+    // A diagonal step past a blocked corner cell, taken from off the centre of the cell the convoy is
+    // in, cuts through that corner cell: the next tick would start blocked, back out, and come again
+    // for ever. Through this cell's centre first: centre to centre only touches the corner.
+    if (cutsBlockedCorner(route[0], route[1])) route.insert(route.begin(), route[0]);
     for (std::size_t k = 1; k < route.size() && budget > 1e-12; ++k) {
       const double wx = route[k].x + 0.5, wy = route[k].y + 0.5;
       const double dx = wx - pose_.x, dy = wy - pose_.y, d = std::hypot(dx, dy);

@@ -92,3 +92,44 @@ TEST(Convoy, theHandDrivenMissionIsMissionRunners) {
   ASSERT_EQ(t.size(), a.size() + 1);
   for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(t[k + 1].x, a[k].x) << "tick " << k;
 }
+
+// The convoy off the centre of its cell, next to the inflation margin of a building, with its plan's
+// next step a diagonal one: the straight line from its pose to that cell's centre can cut through
+// a blocked cell. Then the next tick starts blocked (START_BLOCKED), the convoy backs out to the
+// nearest clear cell, and the plan leads it into the margin again, for ever. Resumed at off-centre
+// poses around the first buildings at half speed (the speed that leaves it off-centre), the convoy
+// must never end a tick in a blocked cell, and must reach the goal.
+TEST(Convoy, anOffCentrePoseNeverCutsIntoTheInflationMargin) {
+  Config config;
+  config.set("map.width", "60");
+  config.set("map.height", "120");
+  config.set("convoy.v_convoy", "0.5");
+  config.set("intruders.count", "0");
+  const auto params = missionParams(config);
+  const auto map = generateMap(mapGeneratorParams(config));
+  const std::vector<IntruderState> none;
+  int tried = 0, blocked_ticks = 0, stuck = 0;
+  for (int y = 10; y < 110; y += 3)
+    for (int x = 2; x < 58; x += 3)
+      for (const auto& [fx, fy] : {std::pair{0.1, 0.9}, std::pair{0.9, 0.1}, std::pair{0.8, 0.8}, std::pair{0.2, 0.2}}) {
+        ConvoyBrain convoy(map, params);
+        const Pose start{x + fx, y + fy, 0, 0, 0};
+        // Only poses on clear ground that the convoy would plan from.
+        if (isObstacle(map.cells.at(map.cells.index(Cell{x, y})))) continue;
+        convoy.resumeAt(start);
+        ConvoyInputs in{0, &map.cells, &none, {}, std::nullopt};
+        const auto first = convoy.step(in);
+        if (first.plan.status != PlanStatus::OK) continue;
+        ++tried;
+        bool arrived = first.arrived;
+        for (long k = 1; k < 2000 && !arrived; ++k) {
+          const auto out = convoy.step({k, &map.cells, &none, {}, std::nullopt});
+          if (out.plan.status == PlanStatus::START_BLOCKED) ++blocked_ticks;
+          arrived = out.arrived;
+        }
+        if (!arrived) ++stuck;
+      }
+  ASSERT_GT(tried, 100);
+  EXPECT_EQ(stuck, 0) << "of " << tried << " resumed convoys";
+  EXPECT_EQ(blocked_ticks, 0) << "ticks started in the inflation margin, " << tried << " resumed convoys";
+}

@@ -80,6 +80,9 @@ class ConvoyBrain {
   }
 
  private:
+  // True when moving from the pose (in @p from) straight to the centre of its diagonal neighbour
+  // @p to would cross a blocked cell.
+  bool cutsBlockedCorner(Cell from, Cell to) const;
   std::vector<Cell> escapeRoute(Cell from) const;
   /// @brief Fuses the reports and weights of @p in.
   void fuse(const ConvoyInputs& in);
