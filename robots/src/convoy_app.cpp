@@ -136,6 +136,8 @@ bool ConvoyApp::onClock(const msg::Clock& clock) {
     if (clock.tick() == last_tick_ && relayed_ && relayed_->tick() == last_tick_) publish(team_w_, &*relayed_);
     return false;
   }
+  // A repeat of the clock still waiting for its reports: the wait (and its report_wait) goes on.
+  if (pending_ && clock.tick() == pending_->tick()) return false;
   if (last_tick_ == msg::HELLO_TICK && clock.tick() > 0) team_.patches().countFromFirst();  // joined late
   // Reports outside the tick window of this clock are rejected and dropped: the inbox stays bounded.
   team_.advance(clock.tick());
