@@ -225,7 +225,7 @@ void RobotLink::checkWorld() {
     return;
   }
   if (!unmatched_) unmatched_ = true, unmatched_since_ = now;
-  if (now - unmatched_since_ > std::chrono::seconds(3))
+  if (now - unmatched_since_ > wire::timing::kWorldGone)
     throw WorldLost("the world has gone (its clock writer disappeared); stopping");
 }
 

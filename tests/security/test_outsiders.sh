@@ -82,9 +82,12 @@ EOF
 for p in world convoy; do
   grep "security: refused" "$WORK/logs/escort-$p.log" >"$WORK/refused-$p.txt" || true
   echo "escort-$p:" && cat "$WORK/refused-$p.txt"
+  # A robot that took a stuck handshake for stuck joins again with a new participant, which logs anew.
+  lives=$(($(grep -c "joining again with a new participant" "$WORK/logs/escort-$p.log" || true) + 1))
   for n in nocert otherca; do
     g=$(field "$WORK/$n.json" 'j["guid"]')
-    [[ $(grep -c "participant $g" "$WORK/refused-$p.txt") == 1 ]] || fail "escort-$p did not log outsider $n ($g) once"
+    [[ $(grep -c "participant $g" "$WORK/refused-$p.txt") == "$lives" ]] ||
+      fail "escort-$p did not log outsider $n ($g) once per participant ($lives)"
   done
   grep "security: access control refused" "$WORK/logs/escort-$p.log" >"$WORK/denied-$p.txt" || true
   cat "$WORK/denied-$p.txt"

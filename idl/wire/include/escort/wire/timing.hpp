@@ -24,6 +24,10 @@ inline constexpr milliseconds kConvoyGrace{5000};
 /// come for this long, and the convoy answers a repeated clock with its relay again: a sample lost
 /// while a pause (a VM's, a host's) made every peer drop every other is written once more.
 inline constexpr milliseconds kClockRepeat{1000};
+/// @brief A robot whose clock reader has had no world's writer for this long takes the world for
+/// gone and stops. 3 s was too short for a scout resumed after a 2 s SIGSTOP under load (CI): both
+/// sides had dropped each other, and re-discovery took longer.
+inline constexpr milliseconds kWorldGone{6000};
 /// @brief A loop that runs every 0.1 s and finds this long since its last turn was itself stopped
 /// (SIGSTOP, a paused VM or host): PauseGauge.
 inline constexpr milliseconds kSelfPause{1000};
