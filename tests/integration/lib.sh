@@ -21,6 +21,11 @@ cleanup() {
   for pid in "${PIDS[@]:-}"; do
     [[ -n $pid ]] || continue
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    # Alive 5 s after SIGTERM: its threads are blocked somewhere; their stacks say where.
+    if kill -0 "$pid" 2>/dev/null && command -v gdb >/dev/null; then
+      timeout 30 gdb -p "$pid" -batch -ex "thread apply all bt 25" 2>/dev/null |
+        grep -E '^Thread|^#[0-9]+ .*(escort|fastrtps|fastdds|pthread|futex|lock|wait)' >"$WORK/stuck-$pid.stacks" || true
+    fi
     kill -KILL "$pid" 2>/dev/null || true
   done
   # SIGKILLed participants leave shared-memory files: remove those that no process holds.
@@ -29,6 +34,7 @@ cleanup() {
   if [[ $(type -t extra_cleanup) == function ]]; then extra_cleanup || true; fi
   if ((rc != 0)); then
     for f in "$WORK"/*.log; do [[ -f $f ]] && { echo "---- $f"; tail -n 40 "$f"; }; done
+    for f in "$WORK"/stuck-*.stacks; do [[ -s $f ]] && { echo "---- $f (threads of a process that ignored SIGTERM)"; cat "$f"; }; done
   fi
   rm -rf "$WORK"
   exit $rc
