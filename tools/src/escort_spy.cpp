@@ -20,6 +20,8 @@
 #include "escort/wire/dds.hpp"
 #include "escort/wire/security.hpp"
 #include "escort/wire/take.hpp"
+#include "escort/wire/timing.hpp"
+#include "escort/wire/watch.hpp"
 #include "spy_command.hpp"
 #include "spy_echo.hpp"
 #include "spy_list.hpp"
@@ -39,21 +41,43 @@ struct WaitOptions {
   double timeout = 60;
 };
 
+// True when the security handshake with the world has been open for kHandshakeStall: Fast DDS 2.9
+// can leave one stuck for good, and then nothing of the world ever arrives (robot_link.cpp joins
+// again the same way).
+bool worldHandshakeStuck(const escort::wire::Participant& p) {
+  for (const auto& name : p.stalledHandshakes(escort::wire::timing::kHandshakeStall))
+    if (name == escort::wire::kWorldParticipantName) return true;
+  return false;
+}
+
 int runWait(const WaitOptions& o, const spy::Globals& g) {
-  auto p = spy::joinDomain(g);
-  auto* r = p->reader(p->topic<escort::msg::StatusPubSubType>(escort::wire::topic::kStatus));
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout);
-  escort::msg::Status st;
-  fdds::SampleInfo info;
-  while (std::chrono::steady_clock::now() < until && !escort::wire::stopRequested()) {
-    r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
-    for (auto s = escort::wire::takeNext(r, st, info); s != escort::wire::TakeStatus::NONE;
-         s = escort::wire::takeNext(r, st, info))
-      if (s == escort::wire::TakeStatus::OK &&
-          (static_cast<long>(st.tick()) >= o.tick || st.phase() == escort::msg::FINISHED)) {
-        std::printf("tick %llu\n", static_cast<unsigned long long>(st.tick()));
-        return static_cast<long>(st.tick()) >= o.tick ? 0 : 1;
+  for (int join = 1;; ++join) {
+    auto p = spy::joinDomain(g);
+    auto* r = p->reader(p->topic<escort::msg::StatusPubSubType>(escort::wire::topic::kStatus));
+    escort::msg::Status st;
+    fdds::SampleInfo info;
+    bool stuck = false;
+    for (int turn = 1; std::chrono::steady_clock::now() < until && !escort::wire::stopRequested(); ++turn) {
+      r->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100'000'000));
+      for (auto s = escort::wire::takeNext(r, st, info); s != escort::wire::TakeStatus::NONE;
+           s = escort::wire::takeNext(r, st, info))
+        if (s == escort::wire::TakeStatus::OK &&
+            (static_cast<long>(st.tick()) >= o.tick || st.phase() == escort::msg::FINISHED)) {
+          std::printf("tick %llu\n", static_cast<unsigned long long>(st.tick()));
+          return static_cast<long>(st.tick()) >= o.tick ? 0 : 1;
+        }
+      if (turn % 10 == 0 && join < escort::wire::timing::kMaxJoins && worldHandshakeStuck(*p)) {
+        stuck = true;
+        break;
       }
+    }
+    if (!stuck) break;
+    std::fprintf(stderr,
+                 "escort-spy: security: the handshake with escort-world has not completed in %lld s; joining again "
+                 "with a new participant (attempt %d of %d)\n",
+                 static_cast<long long>(escort::wire::timing::kHandshakeStall.count() / 1000), join + 1,
+                 escort::wire::timing::kMaxJoins);
   }
   std::fprintf(stderr, "escort-spy: tick %ld not reached in %.0f s\n", o.tick, o.timeout);
   return 1;
