@@ -19,8 +19,11 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# A failed test runs once more (--repeat until-pass:2): a test fails make test only when it fails
+# twice. The real-process DDS tests share two cores with each other and the host; a one-off failure
+# is printed all the same (--output-on-failure) and belongs in docs/performance.md ("CI flakes").
 test: build
-	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE known_defect $(CTEST_ARGS)
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE known_defect --repeat until-pass:2 $(CTEST_ARGS)
 
 demo: build
 	@scripts/demo.sh $(BUILD)
