@@ -317,19 +317,14 @@ int RobotLink::waitMatched(fdds::DataReader* reader, int count, double max_s) {
   return wire::waitMatched(reader, count, max_s, [this] { keepAlive(); });
 }
 
-bool RobotLink::handshakeOpen(const std::string& peer, std::chrono::milliseconds older_than) const {
-  const auto names = participant_->stalledHandshakes(older_than);
-  return std::find(names.begin(), names.end(), peer) != names.end();
-}
-
 void RobotLink::checkHandshake(const std::string& peer) const {
-  if (handshakeOpen(peer, wire::timing::kHandshakeStall))
+  if (participant_->handshakeStalled(peer, wire::timing::kHandshakeStall))
     throw Rejoin("security: the handshake with " + peer + " has not completed in " +
                  std::to_string(wire::timing::kHandshakeStall.count() / 1000) + " s");
 }
 
 void RobotLink::settleHandshake(const std::string& peer) {
-  while (handshakeOpen(peer, std::chrono::milliseconds(0)) && !wire::stopRequested()) {
+  while (participant_->handshakeStalled(peer, std::chrono::milliseconds(0)) && !wire::stopRequested()) {
     checkHandshake(peer);
     keepAlive();
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -155,8 +155,6 @@ class RobotLink {
   static bool inRoster(const msg::Clock& c, int id);
 
  private:
-  // True while the security handshake with @p peer has been open for longer than @p older_than.
-  bool handshakeOpen(const std::string& peer, std::chrono::milliseconds older_than) const;
   TerrainMap waitTerrain();
   /// @brief The world's configuration (escort/mission, validated, from the world only).
   Config waitMission();

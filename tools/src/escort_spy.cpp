@@ -41,15 +41,6 @@ struct WaitOptions {
   double timeout = 60;
 };
 
-// True when the security handshake with the world has been open for kHandshakeStall: Fast DDS 2.9
-// can leave one stuck for good, and then nothing of the world ever arrives (robot_link.cpp joins
-// again the same way).
-bool worldHandshakeStuck(const escort::wire::Participant& p) {
-  for (const auto& name : p.stalledHandshakes(escort::wire::timing::kHandshakeStall))
-    if (name == escort::wire::kWorldParticipantName) return true;
-  return false;
-}
-
 int runWait(const WaitOptions& o, const spy::Globals& g) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout);
   for (int join = 1;; ++join) {
@@ -67,7 +58,9 @@ int runWait(const WaitOptions& o, const spy::Globals& g) {
           std::printf("tick %llu\n", static_cast<unsigned long long>(st.tick()));
           return static_cast<long>(st.tick()) >= o.tick ? 0 : 1;
         }
-      if (turn % 10 == 0 && join < escort::wire::timing::kMaxJoins && worldHandshakeStuck(*p)) {
+      // Fast DDS 2.9 can leave a handshake stuck for good: nothing of the world ever arrives then.
+      if (turn % 10 == 0 && join < escort::wire::timing::kMaxJoins &&
+          p->handshakeStalled(escort::wire::kWorldParticipantName, escort::wire::timing::kHandshakeStall)) {
         stuck = true;
         break;
       }

@@ -433,6 +433,11 @@ std::vector<std::string> Participant::stalledHandshakes(std::chrono::millisecond
   return security_log_ ? security_log_->stalledHandshakes(older_than) : std::vector<std::string>{};
 }
 
+bool Participant::handshakeStalled(const std::string& peer, std::chrono::milliseconds older_than) const {
+  const auto names = stalledHandshakes(older_than);
+  return std::find(names.begin(), names.end(), peer) != names.end();
+}
+
 std::chrono::milliseconds teardownLimit(int matched_endpoints) {
   return std::min(kTeardownLimitMax, kTeardownLimit + kTeardownPerMatch * std::max(0, matched_endpoints));
 }

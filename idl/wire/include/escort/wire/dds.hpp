@@ -156,6 +156,8 @@ class Participant {
   /// Fast DDS 2.9 can leave a pair's PKI-DH handshake stuck for good (docs/performance.md), and then
   /// no endpoint of the pair ever matches. Empty without security.
   std::vector<std::string> stalledHandshakes(std::chrono::milliseconds older_than) const;
+  /// @brief True when the participant named @p peer is among stalledHandshakes(@p older_than).
+  bool handshakeStalled(const std::string& peer, std::chrono::milliseconds older_than) const;
 
  private:
   eprosima::fastdds::dds::Topic* makeTopic(const std::string& name, eprosima::fastdds::dds::TypeSupport& type);
